@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.16)
+project(mps_sim CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mps_core
+)
+
+# ---- the ROS-free core engine -------------------------------------------------------------------
+add_library(mps_core
+  src/mps/particles.cpp
+  src/mps/neighbor_search.cpp
+  src/mps/reference_density.cpp
+  src/pressure/ppe_system.cpp
+  src/pressure/surface_detector.cpp
+  src/pressure/pressure_solver.cpp
+  src/pressure/cholmod_solver.cpp
+  src/pressure/cg_solver.cpp
+  src/effects/effect_registry.cpp
+  src/effects/gravity.cpp
+  src/effects/viscosity.cpp
+  src/scene/param_reader.cpp
+  src/scene/shapes.cpp
+  src/scene/scene_loader.cpp
+  src/sim/world.cpp
+  src/sim/events.cpp
+  src/sim/stepper.cpp
+  src/sim/probes.cpp
+  src/sim/simulation_run.cpp
+  src/io/vtu_writer.cpp
+  src/io/csv_writer.cpp
+)
+target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})
+target_compile_options(mps_core PRIVATE -Wall -Wextra)
+
+# ---- tools ------------------------------------------------------------------------------------------
+add_executable(mps_run src/tools/mps_run.cpp)
+target_link_libraries(mps_run mps_core)
+
+find_package(benchmark QUIET)
+add_executable(mps_bench src/tools/mps_bench.cpp)
+target_link_libraries(mps_bench mps_core)
+
+add_executable(mps_accuracy src/tools/mps_accuracy.cpp)
+target_link_libraries(mps_accuracy mps_core)
+
+install(TARGETS mps_core mps_run mps_bench mps_accuracy
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/mps_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- tests ------------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  include(test/tests.cmake)
+endif()

@@ -1,0 +1,55 @@
+#pragma once
+// Structure-of-arrays particle storage. One array per quantity, so hot loops stream one quantity;
+// effects add their own per-particle fields here, so that reordering by cell moves them too.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mps_sim/mps/particle_kind.hpp"
+#include "mps_sim/mps/types.hpp"
+
+namespace mps {
+
+class Particles {
+ public:
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<double> pressure;
+  std::vector<double> number_density;  // n_i, Eq. 18 (radius of the number density)
+  std::vector<ParticleKind> kind;
+  std::vector<Index> material;          // index into World::materials
+  std::vector<std::uint8_t> on_surface;  // free-surface flag (n* < beta n0)
+  std::vector<std::int64_t> id;          // stable id, survives reordering
+
+  std::size_t size() const { return position.size(); }
+
+  // Appends one particle at rest; returns its index.
+  Index add(const Vec3& x, ParticleKind k, Index material_index);
+
+  // Per-particle fields owned by effects (conformation tensors, reference neighbours, damage...).
+  // Returned references stay valid until the next add_*_field call.
+  std::vector<double>& add_scalar_field(const std::string& name, double initial = 0.0);
+  std::vector<Vec3>& add_vector_field(const std::string& name, const Vec3& initial = Vec3::Zero());
+  std::vector<double>& scalar_field(const std::string& name);
+  std::vector<Vec3>& vector_field(const std::string& name);
+  const std::map<std::string, std::vector<double>>& scalar_fields() const { return scalars_; }
+  const std::map<std::string, std::vector<Vec3>>& vector_fields() const { return vectors_; }
+
+  // Reorders every per-particle array so that new index k holds old particle order[k].
+  void permute(const std::vector<Index>& order);
+
+ private:
+  std::map<std::string, std::vector<double>> scalars_;
+  std::map<std::string, std::vector<Vec3>> vectors_;
+  std::int64_t next_id_ = 0;
+  struct Scratch {
+    std::vector<Vec3> vec;
+    std::vector<double> scalar;
+    std::vector<ParticleKind> kind;
+    std::vector<Index> index;
+    std::vector<std::uint8_t> flag;
+    std::vector<std::int64_t> id;
+  } scratch_;
+};
+
+}  // namespace mps

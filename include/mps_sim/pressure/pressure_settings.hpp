@@ -1,0 +1,23 @@
+#pragma once
+// Options of the pressure step (Eq. 28) and the usual MPS stabilisers, with their defaults.
+#include <string>
+
+namespace mps {
+
+struct PressureSettings {
+  std::string solver = "cg";                            // "cholmod" (direct) or "cg"
+  std::string preconditioner = "incomplete_cholesky";  // cg only: "incomplete_cholesky" or "jacobi"
+  double tolerance = 1e-8;  // cg: relative residual |b - Ap| / |b|
+  int max_iterations = 2000;
+  // Free-surface threshold beta: n* < beta n0 => p = 0 (Dirichlet). Chapter and sample code: 0.97.
+  double surface_threshold = 0.97;
+  // Relaxation gamma of the source term, b = gamma/dt^2 (n* - n0)/n0. Koshizuka's sample code: 0.2.
+  double relaxation = 0.2;
+  // Compressibility kappa (1/Pa), adds kappa/dt^2 on the diagonal. Koshizuka's sample
+  // code uses 0.45e-9 (water). It also makes closed fluid regions (no free surface) well posed.
+  double compressibility = 0.45e-9;
+  bool clamp_negative = true;         // p < 0 -> 0 after the solve (sample code)
+  bool minimum_pressure_gradient = true;  // grad p with p_j - min_j p_j (sample code, stable)
+};
+
+}  // namespace mps

@@ -1,0 +1,12 @@
+#pragma once
+// Constructors of the concrete pressure solvers (used by make_pressure_solver).
+#include <memory>
+
+#include "mps_sim/pressure/pressure_solver.hpp"
+
+namespace mps {
+
+std::unique_ptr<PressureSolver> make_cholmod_solver();
+std::unique_ptr<PressureSolver> make_cg_solver(const PressureSettings& settings);
+
+}  // namespace mps

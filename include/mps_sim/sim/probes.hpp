@@ -1,0 +1,27 @@
+#pragma once
+// Probes: quantities written to the probe CSV every N steps.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/sim/stepper.hpp"
+#include "mps_sim/sim/world.hpp"
+
+namespace mps {
+
+class Probe {
+ public:
+  virtual ~Probe() = default;
+  // Column names (one probe may write several columns, e.g. a centroid's x, y, z).
+  virtual std::vector<std::string> columns() const = 0;
+  virtual void sample(const World& world, const Stepper& stepper, const StepReport& last,
+                      std::vector<double>& out) const = 0;
+};
+
+// Probe types: max_coordinate, min_coordinate (material, axis), centroid (material),
+// pressure_at (point; averaged over neighbours with the MPS weight), kinetic_energy (material
+// optional), max_density_error, particle_count (material).
+std::unique_ptr<Probe> make_probe(const ParamReader& params, const World& world);
+
+}  // namespace mps

@@ -1,0 +1,56 @@
+#pragma once
+// Runs a loaded scene for a duration: steps, samples probes, writes the frames (VTU + PVD), the
+// probe CSV, the events CSV and a summary. Used by mps_run, the benchmark and the accuracy tool.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/scene.hpp"
+
+namespace mps {
+
+struct RunOptions {
+  double duration = 1.0;
+  std::string out_dir;      // empty: write no files
+  bool write_frames = true;  // VTU frames (when out_dir is set and the scene asks for them)
+  const std::atomic<bool>* stop = nullptr;  // set asynchronously (Ctrl-C) to end the run cleanly
+};
+
+struct RunSummary {
+  std::int64_t steps = 0;
+  double sim_time = 0.0;
+  double wall_time = 0.0;   // s
+  double output_time = 0.0;  // s spent writing files
+  PhaseTimes phase;
+  int rollbacks = 0;
+  int max_solver_iterations = 0;
+  double max_density_error = 0.0;
+  std::size_t fluid = 0, wall = 0, dummy = 0;
+  bool completed = false;    // reached the duration
+  std::string failure;       // non-empty if the simulation failed
+  std::string stopped;       // non-empty if stopped early on request
+};
+
+class SimulationRun {
+ public:
+  SimulationRun(Scene& scene, RunOptions options);
+  // Called after every step with its report; returning false stops the run.
+  using StepObserver = std::function<bool(const StepReport&)>;
+  RunSummary run(const StepObserver& observer = {});
+
+  // Probe columns ("time" first) and every sampled row, also when no files are written.
+  const std::vector<std::string>& probe_columns() const { return columns_; }
+  const std::vector<std::vector<double>>& probe_rows() const { return rows_; }
+
+ private:
+  void sample(const StepReport& last);
+  void write_summary(const RunSummary& s) const;
+
+  Scene& scene_;
+  RunOptions options_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace mps

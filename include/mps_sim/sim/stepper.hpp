@@ -1,0 +1,98 @@
+#pragma once
+// The MPS algorithm of Fig. 2, one time step at a time:
+//   neighbours -> explicit terms (every listed effect) -> temporary velocity and position
+//   -> particle collision -> temporary number density n* -> free surface (n* < beta n0)
+//   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r.
+// A step that produces NaN/Inf or an exploding velocity is rolled back and retried with half the
+// time step; the rollback is reported as an event.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/pressure/ppe_system.hpp"
+#include "mps_sim/pressure/pressure_solver.hpp"
+#include "mps_sim/pressure/surface_detector.hpp"
+#include "mps_sim/sim/events.hpp"
+#include "mps_sim/sim/time_step.hpp"
+#include "mps_sim/sim/world.hpp"
+
+namespace mps {
+
+struct StepperSettings {
+  TimeStepSettings time_step;
+  PressureSettings pressure;
+  CollisionSettings collision;
+  NeighborSettings neighbors;
+  StabilitySettings stability;
+};
+
+// Wall-clock seconds spent in each phase (accumulated by the stepper).
+struct PhaseTimes {
+  double neighbors = 0, explicit_terms = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0;
+  double total() const { return neighbors + explicit_terms + ppe_assembly + ppe_solve + correction; }
+  PhaseTimes& operator+=(const PhaseTimes& o);
+};
+
+struct StepReport {
+  double dt = 0.0;
+  std::string dt_bound;  // which limit set dt: "fixed", "courant", "viscous", "max_dt", ...
+  int rollbacks = 0;
+  int solver_iterations = 0;
+  double solver_residual = 0.0;
+  double max_density_error = 0.0;  // max |n* - n0| / n0 over interior fluid particles
+  double max_speed = 0.0;
+  PhaseTimes phase;
+};
+
+class SimulationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Stepper {
+ public:
+  Stepper(World& world, Pipeline pipeline, StepperSettings settings);
+
+  // Advances the world by one step. Throws SimulationFailure (state restored) if even the
+  // smallest step fails.
+  StepReport step();
+
+  const Pipeline& pipeline() const { return pipeline_; }
+  const StepperSettings& settings() const { return settings_; }
+  EventLog& events() { return events_; }
+  const EventLog& events() const { return events_; }
+  const PhaseTimes& total_phase_times() const { return total_; }
+  const NeighborSearch& neighbors() const { return neighbors_; }
+  // The time step the next step would take, and the limit that binds it.
+  TimeStepLimit next_time_step() const;
+
+ private:
+  bool advance(double dt, StepReport& report);
+  void build_neighbors(bool allow_reorder);
+  bool neighbors_still_valid() const;
+  void move_explicitly(double dt, const std::vector<Vec3>& acc);
+  void collide();
+  void solve_pressure(double dt, StepReport& report);
+  void correct_with_pressure_gradient(double dt);
+  bool state_is_sane(double dt, StepReport& report) const;
+
+  World& world_;
+  Pipeline pipeline_;
+  StepperSettings settings_;
+  std::unique_ptr<PressureSolver> solver_;
+  NumberDensitySurface surface_;
+  NeighborSearch neighbors_;
+  std::vector<Vec3> built_at_;  // positions at the last neighbour build
+  PpeSystem ppe_;
+  std::vector<Vec3> acc_;
+  std::vector<double> min_pressure_;
+  Particles last_good_;  // state before the step, for rollback (effect fields included)
+  EventLog events_;
+  PhaseTimes total_;
+  double dt_scale_ = 1.0;  // < 1 after a rollback, recovers by 2x per good step
+};
+
+}  // namespace mps

@@ -1,0 +1,32 @@
+#pragma once
+// Time-step rule: fixed, or adaptive from the Courant number and the limits of active effects.
+#include <string>
+
+namespace mps {
+
+struct TimeStepSettings {
+  bool adaptive = false;
+  double dt = 1e-3;        // fixed step, or the largest step when adaptive
+  double courant = 0.2;    // adaptive: max|u| dt / l0 <= courant
+  double min_dt = 1e-7;    // below this the step is declared failed
+};
+
+struct StabilitySettings {
+  // After a step, max|u| dt / l0 above this (or any NaN/Inf) rolls the step back with half the dt.
+  double max_courant = 1.0;
+  double max_speed = 1e3;  // m/s, a hard bound on any particle speed
+  int max_rollbacks = 8;
+};
+
+struct CollisionSettings {
+  bool enabled = true;       // particle collision of Koshizuka's sample code
+  double distance = 0.5;     // in units of l0
+  double restitution = 0.2;  // coefficient of restitution
+};
+
+struct NeighborSettings {
+  double skin = 0.3;         // extra search radius in units of l0; lists are reused while valid
+  int reorder_interval = 10;  // sort particle storage by cell every N steps (0 = never)
+};
+
+}  // namespace mps

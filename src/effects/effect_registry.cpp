@@ -1,0 +1,36 @@
+#include "mps_sim/effects/effect_registry.hpp"
+
+#include <stdexcept>
+
+#include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/effects/viscosity.hpp"
+
+namespace mps {
+
+void EffectRegistry::add(const std::string& name, int rank, Creator creator) {
+  entries_[name] = Entry{rank, std::move(creator)};
+}
+
+int EffectRegistry::rank(const std::string& name) const { return entries_.at(name).rank; }
+
+std::vector<std::string> EffectRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, e] : entries_) out.push_back(name);
+  return out;
+}
+
+std::unique_ptr<Effect> EffectRegistry::create(const std::string& name, const ParamReader& params,
+                                               World& world) const {
+  const auto it = entries_.find(name);
+  if (it == entries_.end()) throw std::out_of_range("no effect '" + name + "'");
+  return it->second.creator(params, world);
+}
+
+EffectRegistry EffectRegistry::builtin() {
+  EffectRegistry r;
+  r.add("gravity", 10, [](const ParamReader& p, World& w) { return Gravity::create(p, w); });
+  r.add("viscosity", 20, [](const ParamReader& p, World& w) { return Viscosity::create(p, w); });
+  return r;
+}
+
+}  // namespace mps

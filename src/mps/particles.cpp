@@ -1,0 +1,77 @@
+#include "mps_sim/mps/particles.hpp"
+
+#include <stdexcept>
+
+namespace mps {
+
+Index Particles::add(const Vec3& x, ParticleKind k, Index material_index) {
+  position.push_back(x);
+  velocity.push_back(Vec3::Zero());
+  pressure.push_back(0.0);
+  number_density.push_back(0.0);
+  kind.push_back(k);
+  material.push_back(material_index);
+  on_surface.push_back(0);
+  id.push_back(next_id_++);
+  for (auto& [name, f] : scalars_) f.push_back(0.0);
+  for (auto& [name, f] : vectors_) f.push_back(Vec3::Zero());
+  return static_cast<Index>(size() - 1);
+}
+
+std::vector<double>& Particles::add_scalar_field(const std::string& name, double initial) {
+  auto& f = scalars_[name];
+  f.assign(size(), initial);
+  return f;
+}
+
+std::vector<Vec3>& Particles::add_vector_field(const std::string& name, const Vec3& initial) {
+  auto& f = vectors_[name];
+  f.assign(size(), initial);
+  return f;
+}
+
+std::vector<double>& Particles::scalar_field(const std::string& name) {
+  const auto it = scalars_.find(name);
+  if (it == scalars_.end()) throw std::out_of_range("no particle field '" + name + "'");
+  return it->second;
+}
+
+std::vector<Vec3>& Particles::vector_field(const std::string& name) {
+  const auto it = vectors_.find(name);
+  if (it == vectors_.end()) throw std::out_of_range("no particle field '" + name + "'");
+  return it->second;
+}
+
+namespace {
+template <typename T>
+void apply_order(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  const auto n = static_cast<Index>(order.size());
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < n; ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<Index>& order) {
+  if (order.size() != size()) throw std::invalid_argument("Particles::permute: wrong order size");
+  // Scratch buffers are members and swapped, so repeated reorders allocate nothing.
+  auto& sv = scratch_.vec;
+  auto& sd = scratch_.scalar;
+  auto& sk = scratch_.kind;
+  auto& si = scratch_.index;
+  auto& su = scratch_.flag;
+  auto& sl = scratch_.id;
+  apply_order(position, order, sv);
+  apply_order(velocity, order, sv);
+  apply_order(pressure, order, sd);
+  apply_order(number_density, order, sd);
+  apply_order(kind, order, sk);
+  apply_order(material, order, si);
+  apply_order(on_surface, order, su);
+  apply_order(id, order, sl);
+  for (auto& [name, f] : scalars_) apply_order(f, order, sd);
+  for (auto& [name, f] : vectors_) apply_order(f, order, sv);
+}
+
+}  // namespace mps

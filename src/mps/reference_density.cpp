@@ -1,0 +1,40 @@
+#include "mps_sim/mps/reference_density.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mps_sim/mps/kernel.hpp"
+
+namespace mps {
+
+double KernelRadii::largest() const { return std::max({number_density, gradient, laplacian}); }
+
+ReferenceDensity reference_density(int dimension, double spacing, const KernelRadii& radii) {
+  if (dimension != 2 && dimension != 3) throw std::invalid_argument("dimension must be 2 or 3");
+  if (spacing <= 0.0) throw std::invalid_argument("spacing must be positive");
+  const double re_n = radii.number_density * spacing;
+  const double re_g = radii.gradient * spacing;
+  const double re_l = radii.laplacian * spacing;
+  const int reach = static_cast<int>(std::ceil(radii.largest())) + 1;
+  const int kz = dimension == 3 ? reach : 0;
+  ReferenceDensity ref;
+  double lambda_num = 0.0;
+  for (int ix = -reach; ix <= reach; ++ix) {
+    for (int iy = -reach; iy <= reach; ++iy) {
+      for (int iz = -kz; iz <= kz; ++iz) {
+        if (ix == 0 && iy == 0 && iz == 0) continue;
+        const double r = spacing * std::sqrt(double(ix * ix + iy * iy + iz * iz));
+        ref.n0_number_density += weight(r, re_n);
+        ref.n0_gradient += weight(r, re_g);
+        const double wl = weight(r, re_l);
+        ref.n0_laplacian += wl;
+        lambda_num += r * r * wl;
+      }
+    }
+  }
+  ref.lambda = lambda_num / ref.n0_laplacian;
+  return ref;
+}
+
+}  // namespace mps

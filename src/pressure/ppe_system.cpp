@@ -1,0 +1,99 @@
+#include "mps_sim/pressure/ppe_system.hpp"
+
+#include <algorithm>
+
+#include "mps_sim/mps/kernel.hpp"
+
+namespace mps {
+
+void assemble_ppe(const World& world, const NeighborSearch& neighbors,
+                  const PressureSettings& settings, double dt, PpeSystem& system) {
+  const auto& p = world.particles;
+  const auto n = static_cast<Index>(p.size());
+  const double re = world.re_laplacian();
+  const double n0 = world.reference.n0_number_density;
+  const double a = 2.0 * world.dimension() /
+                   (world.reference.lambda * world.reference.n0_laplacian);
+  const double inv_dt2 = 1.0 / (dt * dt);
+
+  auto& row = system.row_of_particle;
+  auto& part = system.particle_of_row;
+  row.assign(n, -1);
+  part.clear();
+  for (Index i = 0; i < n; ++i) {
+    if (in_pressure_equation(p.kind[i]) && !p.on_surface[i]) {
+      row[i] = static_cast<Index>(part.size());
+      part.push_back(i);
+    }
+  }
+  const auto m = static_cast<Index>(part.size());
+
+  // Column k of A is particle part[k]; its non-zeros are itself and its in-system neighbours
+  // within the Laplacian radius. Neighbours on the free surface enter the diagonal only (p = 0).
+  // The compressed column storage is written directly: one thread per column, rows sorted.
+  auto& A = system.A;
+  A.resize(m, m);
+  auto in_system_neighbor = [&](Index i, Index j, double& w) {
+    if (!in_pressure_equation(p.kind[j])) return false;
+    w = weight(world.domain.displacement(p.position[i], p.position[j]).norm(), re);
+    return w > 0.0;
+  };
+  system.column_start.resize(m + 1);
+  system.column_start[0] = 0;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index k = 0; k < m; ++k) {
+    const Index i = part[k];
+    int c = 1;
+    double w = 0.0;
+    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
+      if (row[*jp] >= 0 && in_system_neighbor(i, *jp, w)) ++c;
+    }
+    system.column_start[k + 1] = c;
+  }
+  for (Index k = 0; k < m; ++k) system.column_start[k + 1] += system.column_start[k];
+  A.resizeNonZeros(system.column_start[m]);
+  std::copy(system.column_start.begin(), system.column_start.end(), A.outerIndexPtr());
+  int* inner = A.innerIndexPtr();
+  double* value = A.valuePtr();
+  system.b.resize(m);
+  system.p.resize(m);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index k = 0; k < m; ++k) {
+    const Index i = part[k];
+    const double rho_i = world.materials[p.material[i]].density;
+    double diag = settings.compressibility * inv_dt2;  // same units as a w / rho (m/kg)
+    int pos = system.column_start[k];
+    const int diag_pos = pos++;
+    double w = 0.0;
+    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
+      const Index j = *jp;
+      if (!in_system_neighbor(i, j, w)) continue;
+      const double rho_ij = 0.5 * (rho_i + world.materials[p.material[j]].density);
+      const double c = a * w / rho_ij;
+      diag += c;
+      if (row[j] >= 0) {
+        inner[pos] = row[j];
+        value[pos++] = -c;
+      }
+    }
+    inner[diag_pos] = k;
+    value[diag_pos] = diag;
+    // Sort the column's entries by row (CHOLMOD and Eigen expect sorted columns).
+    const int begin = system.column_start[k], end = system.column_start[k + 1];
+    for (int x = begin + 1; x < end; ++x) {
+      const int r = inner[x];
+      const double v = value[x];
+      int y = x - 1;
+      for (; y >= begin && inner[y] > r; --y) {
+        inner[y + 1] = inner[y];
+        value[y + 1] = value[y];
+      }
+      inner[y + 1] = r;
+      value[y + 1] = v;
+    }
+    system.b[k] = settings.relaxation * inv_dt2 * (p.number_density[i] - n0) / n0;
+    system.p[k] = p.pressure[i];
+  }
+}
+
+}  // namespace mps

@@ -1,0 +1,479 @@
+#include <fstream>
+#include <sstream>
+#include <unordered_set>
+
+#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/scene/scene.hpp"
+#include "mps_sim/scene/shapes.hpp"
+
+namespace mps {
+
+namespace {
+
+// ---- --set overrides --------------------------------------------------------------------------
+
+void apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw SceneError(file + ": --set " + assignment + ": expected key=value");
+  }
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file + ": --set " + path + ": bad value: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::string part;
+  for (char c : path) {
+    if (c == '.' || c == '[' || c == ']') {
+      if (!part.empty()) parts.push_back(part);
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  if (!part.empty()) parts.push_back(part);
+  // yaml-cpp nodes are handles: walk down by reassigning, then assign the leaf.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node cur = chain.back();
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      const std::size_t idx = std::stoul(parts[k]);
+      if (idx >= cur.size()) throw SceneError(file + ": --set " + path + ": no item " + parts[k]);
+      next = cur[idx];
+    } else {
+      if (!cur[parts[k]]) throw SceneError(file + ": --set " + path + ": no key '" + parts[k] + "'");
+      next = cur[parts[k]];
+    }
+    chain.push_back(next);
+  }
+  YAML::Node parent = chain.back();
+  if (parent.IsSequence()) {
+    const std::size_t idx = std::stoul(parts.back());
+    if (idx >= parent.size()) throw SceneError(file + ": --set " + path + ": no such item");
+    parent[idx] = value;
+  } else {
+    parent[parts.back()] = value;
+  }
+}
+
+// ---- settings blocks --------------------------------------------------------------------------
+
+TimeStepSettings read_time_step(const ParamReader& r) {
+  TimeStepSettings ts;
+  if (!r.has("time_step")) return ts;
+  const ParamReader p = r.child("time_step");
+  p.expect_keys({"mode", "dt", "max_dt", "courant", "min_dt"});
+  const std::string mode = p.text("mode", "fixed");
+  if (mode != "fixed" && mode != "adaptive") p.fail("mode", "expected fixed or adaptive");
+  ts.adaptive = mode == "adaptive";
+  ts.dt = ts.adaptive ? p.positive("max_dt", p.positive("dt", ts.dt)) : p.positive("dt");
+  ts.courant = p.positive("courant", ts.courant);
+  ts.min_dt = p.positive("min_dt", ts.min_dt);
+  if (ts.courant > 2.0) p.fail("courant", "must be <= 2 for the explicit part to make sense");
+  return ts;
+}
+
+PressureSettings read_pressure(const ParamReader& r) {
+  PressureSettings s;
+  if (!r.has("pressure")) return s;
+  const ParamReader p = r.child("pressure");
+  p.expect_keys({"solver", "preconditioner", "tolerance", "max_iterations", "surface_threshold",
+                 "relaxation", "compressibility", "clamp_negative", "minimum_pressure_gradient"});
+  s.solver = p.text("solver", s.solver);
+  if (s.solver != "cg" && s.solver != "cholmod") p.fail("solver", "expected cholmod or cg");
+  s.preconditioner = p.text("preconditioner", s.preconditioner);
+  if (s.preconditioner != "jacobi" && s.preconditioner != "incomplete_cholesky") {
+    p.fail("preconditioner", "expected jacobi or incomplete_cholesky");
+  }
+  s.tolerance = p.positive("tolerance", s.tolerance);
+  s.max_iterations = p.integer("max_iterations", s.max_iterations);
+  if (s.max_iterations < 1) p.fail("max_iterations", "must be >= 1");
+  s.surface_threshold = p.positive("surface_threshold", s.surface_threshold);
+  if (s.surface_threshold >= 1.0) p.fail("surface_threshold", "must be < 1");
+  s.relaxation = p.positive("relaxation", s.relaxation);
+  s.compressibility = p.number("compressibility", s.compressibility);
+  if (s.compressibility < 0.0) p.fail("compressibility", "must be >= 0");
+  s.clamp_negative = p.flag("clamp_negative", s.clamp_negative);
+  s.minimum_pressure_gradient = p.flag("minimum_pressure_gradient", s.minimum_pressure_gradient);
+  return s;
+}
+
+CollisionSettings read_collision(const ParamReader& r) {
+  CollisionSettings c;
+  if (!r.has("collision")) return c;
+  const ParamReader p = r.child("collision");
+  p.expect_keys({"enabled", "distance", "restitution"});
+  c.enabled = p.flag("enabled", c.enabled);
+  c.distance = p.positive("distance", c.distance);
+  c.restitution = p.number("restitution", c.restitution);
+  if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
+  return c;
+}
+
+NeighborSettings read_neighbors(const ParamReader& r) {
+  NeighborSettings s;
+  if (!r.has("neighbors")) return s;
+  const ParamReader p = r.child("neighbors");
+  p.expect_keys({"skin", "reorder_interval"});
+  s.skin = p.number("skin", s.skin);
+  if (s.skin < 0.0) p.fail("skin", "must be >= 0");
+  s.reorder_interval = p.integer("reorder_interval", s.reorder_interval);
+  return s;
+}
+
+StabilitySettings read_stability(const ParamReader& r) {
+  StabilitySettings s;
+  if (!r.has("stability")) return s;
+  const ParamReader p = r.child("stability");
+  p.expect_keys({"max_courant", "max_speed", "max_rollbacks"});
+  s.max_courant = p.positive("max_courant", s.max_courant);
+  s.max_speed = p.positive("max_speed", s.max_speed);
+  s.max_rollbacks = p.integer("max_rollbacks", s.max_rollbacks);
+  return s;
+}
+
+KernelRadii read_kernel(const ParamReader& r) {
+  KernelRadii k;
+  if (!r.has("kernel")) return k;
+  const ParamReader p = r.child("kernel");
+  p.expect_keys({"number_density_radius", "gradient_radius", "laplacian_radius"});
+  k.number_density = p.positive("number_density_radius", k.number_density);
+  k.gradient = p.positive("gradient_radius", k.gradient);
+  k.laplacian = p.positive("laplacian_radius", k.laplacian);
+  for (const char* key : {"number_density_radius", "gradient_radius", "laplacian_radius"}) {
+    if (p.has(key) && p.number(key) <= 1.0) p.fail(key, "must be > 1 (in units of spacing)");
+  }
+  return k;
+}
+
+OutputSettings read_output(const ParamReader& r) {
+  OutputSettings o;
+  if (!r.has("output")) return o;
+  const ParamReader p = r.child("output");
+  p.expect_keys({"frame_interval", "vtu", "probe_every"});
+  o.frame_interval = p.positive("frame_interval", o.frame_interval);
+  o.vtu = p.flag("vtu", o.vtu);
+  o.probe_every = p.integer("probe_every", o.probe_every);
+  if (o.probe_every < 1) p.fail("probe_every", "must be >= 1");
+  return o;
+}
+
+std::vector<Material> read_materials(const ParamReader& r, int dim) {
+  std::vector<Material> out;
+  const ParamReader mats = r.child("materials");
+  for (const auto& kv : mats.node()) {
+    Material m;
+    m.name = kv.first.as<std::string>();
+    const ParamReader p = mats.child(m.name);
+    p.expect_keys({"behaviour", "density", "viscosity", "wall_velocity"});
+    const std::string b = p.text("behaviour");
+    if (b == "fluid") {
+      m.behaviour = Behaviour::Fluid;
+    } else if (b == "fixed_wall") {
+      m.behaviour = Behaviour::FixedWall;
+    } else {
+      p.fail("behaviour", "unknown behaviour '" + b + "' (expected fluid or fixed_wall)");
+    }
+    m.density = m.behaviour == Behaviour::Fluid ? p.positive("density") : p.positive("density", 1000.0);
+    m.viscosity = p.number("viscosity", 0.0);
+    if (m.viscosity < 0.0) p.fail("viscosity", "must be >= 0");
+    m.wall_velocity = p.vector("wall_velocity", dim, Vec3::Zero());
+    out.push_back(m);
+  }
+  if (out.empty()) mats.fail("", "at least one material is needed");
+  return out;
+}
+
+// ---- bodies -----------------------------------------------------------------------------------
+
+struct BodySpec {
+  std::unique_ptr<Shape> shape;
+  Index material = 0;
+  bool wall = false;
+  int wall_layers = 2, dummy_layers = 2;
+  bool hollow = false;
+  double thickness = 0.0;
+  Vec3 velocity = Vec3::Zero();
+  Vec3 lo, hi;  // lattice bounds to scan
+};
+
+std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
+  std::array<bool, 6> open{};
+  if (!p.has("open")) return open;
+  const YAML::Node n = p.node()["open"];
+  if (!n.IsSequence()) p.fail("open", "expected a list of faces such as [+y]");
+  for (const auto& f : n) {
+    const std::string s = f.as<std::string>();
+    bool ok = s.size() == 2 && (s[0] == '+' || s[0] == '-');
+    const int axis = ok ? s[1] - 'x' : -1;
+    ok = ok && axis >= 0 && axis < dim;
+    if (!ok) p.fail("open", "unknown face '" + s + "' (expected -x, +x, -y, +y" +
+                                (dim == 3 ? ", -z, +z)" : ")"));
+    open[2 * axis + (s[0] == '+' ? 1 : 0)] = true;
+  }
+  return open;
+}
+
+BodySpec read_body(const ParamReader& p, const World& w) {
+  p.expect_keys({"name", "material", "shape", "min", "max", "center", "radius", "base", "axis",
+                 "length", "fill", "thickness", "layers", "dummy_layers", "open", "open_ends",
+                 "velocity"});
+  const int d = w.dimension();
+  BodySpec b;
+  const std::string mat = p.text("material");
+  b.material = w.material_index(mat);
+  if (b.material < 0) p.fail("material", "unknown material '" + mat + "'");
+  b.wall = w.materials[b.material].behaviour == Behaviour::FixedWall;
+  const std::string shape = p.text("shape");
+  if (shape == "box") {
+    const Vec3 lo = p.vector("min", d), hi = p.vector("max", d);
+    for (int a = 0; a < d; ++a) {
+      if (!(hi[a] > lo[a])) p.fail("max", "must be larger than min on every axis");
+    }
+    b.shape = std::make_unique<BoxShape>(lo, hi, d, read_open_faces(p, d));
+  } else if (shape == "sphere" || shape == "disc") {
+    b.shape = std::make_unique<SphereShape>(p.vector("center", d), p.positive("radius"), d);
+  } else if (shape == "cylinder" || shape == "tube") {
+    if (d != 3) p.fail("shape", "a cylinder needs dimension 3 (use box or disc in 2D)");
+    const Vec3 axis = p.vector("axis", d);
+    if (axis.norm() <= 0.0) p.fail("axis", "must be non-zero");
+    b.shape = std::make_unique<CylinderShape>(p.vector("base", d), axis, p.positive("radius"),
+                                              p.positive("length"), p.flag("open_ends", false));
+    if (shape == "tube") b.hollow = true;
+  } else {
+    p.fail("shape", "unknown shape '" + shape + "' (expected box, disc, sphere, cylinder or tube)");
+  }
+  const std::string fill = p.text("fill", b.hollow ? "hollow" : "filled");
+  if (fill != "filled" && fill != "hollow") p.fail("fill", "expected filled or hollow");
+  b.hollow = fill == "hollow";
+  if (b.hollow && !b.wall) b.thickness = p.positive("thickness");
+  b.wall_layers = p.integer("layers", 2);
+  b.dummy_layers = p.integer("dummy_layers", 2);
+  if (b.wall_layers < 1) p.fail("layers", "must be >= 1");
+  if (b.dummy_layers < 0) p.fail("dummy_layers", "must be >= 0");
+  b.velocity = p.vector("velocity", d, Vec3::Zero());
+  b.shape->bounds(b.lo, b.hi);
+  if (b.wall) {
+    const double margin = (b.wall_layers + b.dummy_layers) * w.spacing;
+    b.lo -= Vec3::Constant(margin);
+    b.hi += Vec3::Constant(margin);
+  }
+  if (d == 2) b.lo.z() = b.hi.z() = 0.0;
+  return b;
+}
+
+struct LatticeKey {
+  std::int64_t i, j, k;
+  bool operator==(const LatticeKey& o) const { return i == o.i && j == o.j && k == o.k; }
+};
+struct LatticeHash {
+  std::size_t operator()(const LatticeKey& k) const {
+    return std::hash<std::int64_t>()(k.i * 73856093LL ^ k.j * 19349663LL ^ k.k * 83492791LL);
+  }
+};
+
+// Lattice points sit at (i + 1/2) l0, so a box [0, L] holds L / l0 particles per axis and its
+// walls start half a spacing outside. Points already taken by an earlier body are skipped.
+void fill_body(const BodySpec& b, World& w,
+               std::unordered_set<LatticeKey, LatticeHash>& taken) {
+  const double l0 = w.spacing;
+  const int d = w.dimension();
+  std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (int a = 0; a < d; ++a) {
+    lo[a] = static_cast<std::int64_t>(std::floor(b.lo[a] / l0 - 0.5)) - 1;
+    hi[a] = static_cast<std::int64_t>(std::ceil(b.hi[a] / l0 - 0.5)) + 1;
+  }
+  const double eps = 1e-9 * l0;
+  for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
+    for (std::int64_t j = lo[1]; j <= hi[1]; ++j) {
+      for (std::int64_t i = lo[0]; i <= hi[0]; ++i) {
+        Vec3 x((i + 0.5) * l0, (j + 0.5) * l0, d == 3 ? (k + 0.5) * l0 : 0.0);
+        if (!b.shape->admits(x)) continue;
+        const double sd = b.shape->signed_distance(x);
+        ParticleKind kind = ParticleKind::Fluid;
+        if (b.wall) {
+          if (sd <= eps) continue;
+          if (sd < b.wall_layers * l0) {
+            kind = ParticleKind::Wall;
+          } else if (sd < (b.wall_layers + b.dummy_layers) * l0) {
+            kind = ParticleKind::Dummy;
+          } else {
+            continue;
+          }
+        } else {
+          if (sd >= -eps) continue;
+          if (b.hollow && sd < -b.thickness) continue;
+        }
+        if (!taken.insert({i, j, k}).second) continue;
+        const Index idx = w.particles.add(x, kind, b.material);
+        w.particles.velocity[idx] =
+            b.wall ? w.materials[b.material].wall_velocity : b.velocity;
+      }
+    }
+  }
+}
+
+double body_volume_bound(const BodySpec& b, int d) {
+  double v = 1.0;
+  for (int a = 0; a < d; ++a) v *= std::max(0.0, b.hi[a] - b.lo[a]);
+  return v;
+}
+
+double available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kb = 0.0;
+  std::string unit;
+  while (meminfo >> key >> kb >> unit) {
+    if (key == "MemAvailable:") return kb * 1024.0;
+  }
+  return 8.0 * (1ULL << 30);
+}
+
+Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry& registry,
+                  const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) apply_override(root, file, o);
+  const ParamReader r(root, file, "");
+  r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
+                 "pressure", "collision", "neighbors", "stability", "materials", "bodies",
+                 "effects", "probes", "output", "limits"});
+  Scene scene;
+  scene.file = file;
+  scene.name = r.text("name", file);
+  scene.world = std::make_unique<World>();
+  World& w = *scene.world;
+  const int d = r.integer("dimension", 0);
+  if (d != 2 && d != 3) r.fail("dimension", "must be 2 or 3");
+  w.domain.dimension = d;
+  w.spacing = r.positive("spacing");
+  scene.duration = r.positive("duration", 1.0);
+  w.radii = read_kernel(r);
+  w.update_reference_density();
+  w.materials = read_materials(r, d);
+
+  StepperSettings settings;
+  settings.time_step = read_time_step(r);
+  settings.pressure = read_pressure(r);
+  settings.collision = read_collision(r);
+  settings.neighbors = read_neighbors(r);
+  settings.stability = read_stability(r);
+  scene.output = read_output(r);
+
+  // Bodies: estimate memory up front, then fill the lattice.
+  std::vector<BodySpec> bodies;
+  const auto body_readers = r.sequence("bodies");
+  if (body_readers.empty()) r.fail("bodies", "at least one body is needed");
+  double estimate = 0.0;
+  for (const auto& br : body_readers) {
+    bodies.push_back(read_body(br, w));
+    estimate += body_volume_bound(bodies.back(), d) / std::pow(w.spacing, d);
+  }
+  double limit = 0.8 * available_memory_bytes();
+  if (r.has("limits")) {
+    const ParamReader lp = r.child("limits");
+    lp.expect_keys({"max_memory_gb"});
+    limit = lp.positive("max_memory_gb", limit / (1ULL << 30)) * (1ULL << 30);
+  }
+  const double need = estimated_bytes(static_cast<std::size_t>(std::min(estimate, 1e15)), d,
+                                      w.radii.largest() + settings.neighbors.skin);
+  if (need > limit) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "scene too large: about " << estimate << " particles need an estimated "
+        << need / (1ULL << 30) << " GiB, more than the " << limit / (1ULL << 30)
+        << " GiB allowed (available memory or limits.max_memory_gb)";
+    r.fail("spacing", msg.str());
+  }
+  std::unordered_set<LatticeKey, LatticeHash> taken;
+  for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
+  if (w.count(ParticleKind::Fluid) == 0) r.fail("bodies", "the scene has no fluid particles");
+
+  // Domain: given (needed for periodic axes) or the particles' bounding box.
+  if (r.has("domain")) {
+    const ParamReader dp = r.child("domain");
+    dp.expect_keys({"min", "max", "periodic"});
+    w.domain.min = dp.vector("min", d);
+    w.domain.max = dp.vector("max", d);
+    if (dp.has("periodic")) {
+      for (const auto& a : dp.node()["periodic"]) {
+        const std::string s = a.as<std::string>();
+        if (s.size() != 1 || s[0] < 'x' || s[0] >= 'x' + d) dp.fail("periodic", "unknown axis " + s);
+        w.domain.periodic[s[0] - 'x'] = true;
+      }
+    }
+  } else {
+    w.domain.min = w.domain.max = w.particles.position.front();
+    for (const auto& x : w.particles.position) {
+      w.domain.min = w.domain.min.cwiseMin(x);
+      w.domain.max = w.domain.max.cwiseMax(x);
+    }
+  }
+
+  // Effects: only those listed are constructed, in the registry's order.
+  std::vector<std::pair<int, std::unique_ptr<Effect>>> ranked;
+  for (const auto& ep : r.sequence("effects")) {
+    const std::string type = ep.text("type");
+    if (!registry.contains(type)) {
+      std::string known;
+      for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+      ep.fail("type", "unknown effect '" + type + "' (known: " + known + ")");
+    }
+    for (const auto& [rank, e] : ranked) {
+      if (e->name() == type) ep.fail("type", "effect '" + type + "' is listed twice");
+    }
+    ranked.emplace_back(registry.rank(type), registry.create(type, ep, w));
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Pipeline pipeline;
+  for (auto& [rank, e] : ranked) pipeline.push_back(std::move(e));
+
+  for (const auto& pp : r.sequence("probes")) scene.probes.push_back(make_probe(pp, w));
+
+  try {
+    scene.stepper = std::make_unique<Stepper>(w, std::move(pipeline), settings);
+  } catch (const std::invalid_argument& e) {
+    r.fail("pressure", e.what());
+  }
+  return scene;
+}
+
+YAML::Node parse(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+double estimated_bytes(std::size_t particles, int dimension, double largest_radius) {
+  // Neighbours within the search radius, each stored as an index, plus about one PPE entry
+  // (value + index) per Laplacian neighbour, plus ~300 bytes of per-particle arrays, doubled for
+  // the rollback copy of the state.
+  const double kPi = 3.14159265358979;
+  const double neigh = dimension == 2 ? kPi * largest_radius * largest_radius
+                                      : 4.0 / 3.0 * kPi * std::pow(largest_radius, 3);
+  return static_cast<double>(particles) * (neigh * (4.0 + 12.0) + 2.0 * 300.0);
+}
+
+Scene load_scene(const std::string& path, const EffectRegistry& registry,
+                 const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open scene file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return build_scene(parse(buffer.str(), path), path, registry, overrides);
+}
+
+Scene load_scene_text(const std::string& yaml, const std::string& name,
+                      const EffectRegistry& registry, const std::vector<std::string>& overrides) {
+  return build_scene(parse(yaml, name), name, registry, overrides);
+}
+
+}  // namespace mps

@@ -1,0 +1,197 @@
+#include "mps_sim/sim/probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mps_sim/mps/kernel.hpp"
+
+namespace mps {
+
+namespace {
+
+const char* kAxes[] = {"x", "y", "z"};
+
+int axis_of(const ParamReader& p, int dimension) {
+  const std::string a = p.text("axis");
+  for (int k = 0; k < dimension; ++k) {
+    if (a == kAxes[k]) return k;
+  }
+  p.fail("axis", "expected " + std::string(dimension == 2 ? "x or y" : "x, y or z") + " (got '" +
+                     a + "')");
+}
+
+Index material_of(const ParamReader& p, const World& w, bool required) {
+  if (!required && !p.has("material")) return -1;
+  const std::string m = p.text("material");
+  const Index k = w.material_index(m);
+  if (k < 0) p.fail("material", "unknown material '" + m + "'");
+  return k;
+}
+
+class Extreme : public Probe {
+ public:
+  Extreme(std::string name, Index material, int axis, bool largest)
+      : name_(std::move(name)), material_(material), axis_(axis), largest_(largest) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    double v = largest_ ? -std::numeric_limits<double>::infinity()
+                        : std::numeric_limits<double>::infinity();
+    const auto& p = w.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.material[i] != material_) continue;
+      v = largest_ ? std::max(v, p.position[i][axis_]) : std::min(v, p.position[i][axis_]);
+    }
+    out.push_back(std::isfinite(v) ? v : std::nan(""));
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+  int axis_;
+  bool largest_;
+};
+
+class Centroid : public Probe {
+ public:
+  Centroid(std::string name, Index material, int dimension)
+      : name_(std::move(name)), material_(material), d_(dimension) {}
+  std::vector<std::string> columns() const override {
+    std::vector<std::string> c;
+    for (int a = 0; a < d_; ++a) c.push_back(name_ + "_" + kAxes[a]);
+    return c;
+  }
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    Vec3 sum = Vec3::Zero();
+    std::size_t count = 0;
+    const auto& p = w.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.material[i] != material_) continue;
+      sum += p.position[i];
+      ++count;
+    }
+    for (int a = 0; a < d_; ++a) out.push_back(count ? sum[a] / count : std::nan(""));
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+  int d_;
+};
+
+class PressureAt : public Probe {
+ public:
+  PressureAt(std::string name, const Vec3& point) : name_(std::move(name)), point_(point) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  // Weighted mean of the pressure of fluid and wall particles within re (Eq. 17 weight), the
+  // usual way to read a pressure gauge in MPS.
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    const auto& p = w.particles;
+    const double re = w.re_number_density();
+    double sw = 0.0, swp = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == ParticleKind::Dummy) continue;
+      const double r = w.domain.displacement(point_, p.position[i]).norm();
+      const double wt = r < 1e-12 ? weight(1e-12 * re, re) : weight(r, re);
+      sw += wt;
+      swp += wt * p.pressure[i];
+    }
+    out.push_back(sw > 0.0 ? swp / sw : std::nan(""));
+  }
+
+ private:
+  std::string name_;
+  Vec3 point_;
+};
+
+class KineticEnergy : public Probe {
+ public:
+  KineticEnergy(std::string name, Index material) : name_(std::move(name)), material_(material) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  // Sum of 1/2 m u^2 with m = rho l0^d (J, or J/m in 2D).
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    const auto& p = w.particles;
+    const double vol = std::pow(w.spacing, w.dimension());
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!moves_freely(p.kind[i]) || (material_ >= 0 && p.material[i] != material_)) continue;
+      e += 0.5 * w.materials[p.material[i]].density * vol * p.velocity[i].squaredNorm();
+    }
+    out.push_back(e);
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+};
+
+class MaxDensityError : public Probe {
+ public:
+  explicit MaxDensityError(std::string name) : name_(std::move(name)) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  void sample(const World&, const Stepper&, const StepReport& last,
+              std::vector<double>& out) const override {
+    out.push_back(last.max_density_error);
+  }
+
+ private:
+  std::string name_;
+};
+
+class ParticleCount : public Probe {
+ public:
+  ParticleCount(std::string name, Index material) : name_(std::move(name)), material_(material) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    out.push_back(static_cast<double>(
+        std::count(w.particles.material.begin(), w.particles.material.end(), material_)));
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+};
+
+}  // namespace
+
+std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
+  const std::string type = p.text("type");
+  const std::string name = p.text("name", type);
+  const int d = w.dimension();
+  if (type == "max_coordinate" || type == "min_coordinate") {
+    p.expect_keys({"type", "name", "material", "axis"});
+    return std::make_unique<Extreme>(name, material_of(p, w, true), axis_of(p, d),
+                                     type == "max_coordinate");
+  }
+  if (type == "centroid") {
+    p.expect_keys({"type", "name", "material"});
+    return std::make_unique<Centroid>(name, material_of(p, w, true), d);
+  }
+  if (type == "pressure_at") {
+    p.expect_keys({"type", "name", "point"});
+    return std::make_unique<PressureAt>(name, p.vector("point", d));
+  }
+  if (type == "kinetic_energy") {
+    p.expect_keys({"type", "name", "material"});
+    return std::make_unique<KineticEnergy>(name, material_of(p, w, false));
+  }
+  if (type == "max_density_error") {
+    p.expect_keys({"type", "name"});
+    return std::make_unique<MaxDensityError>(name);
+  }
+  if (type == "particle_count") {
+    p.expect_keys({"type", "name", "material"});
+    return std::make_unique<ParticleCount>(name, material_of(p, w, true));
+  }
+  p.fail("type",
+         "unknown probe type '" + type +
+             "' (expected max_coordinate, min_coordinate, centroid, pressure_at, kinetic_energy, "
+             "max_density_error or particle_count)");
+}
+
+}  // namespace mps

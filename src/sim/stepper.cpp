@@ -1,0 +1,301 @@
+#include "mps_sim/sim/stepper.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/operators.hpp"
+
+namespace mps {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
+  neighbors += o.neighbors;
+  explicit_terms += o.explicit_terms;
+  ppe_assembly += o.ppe_assembly;
+  ppe_solve += o.ppe_solve;
+  correction += o.correction;
+  return *this;
+}
+
+Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
+    : world_(world),
+      pipeline_(std::move(pipeline)),
+      settings_(std::move(settings)),
+      solver_(make_pressure_solver(settings_.pressure)),
+      surface_(settings_.pressure.surface_threshold) {}
+
+TimeStepLimit Stepper::next_time_step() const {
+  const auto& ts = settings_.time_step;
+  TimeStepLimit limit{ts.dt, ts.adaptive ? "max_dt" : "fixed"};
+  if (ts.adaptive) {
+    double umax = 0.0;
+    const auto& p = world_.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
+    }
+    if (umax > 0.0 && ts.courant * world_.spacing / umax < limit.dt) {
+      limit = {ts.courant * world_.spacing / umax, "courant"};
+    }
+    for (const auto& e : pipeline_) {
+      const TimeStepLimit l = e->time_step_limit(world_);
+      if (l.dt < limit.dt) limit = l;
+    }
+  }
+  if (dt_scale_ < 1.0) limit = {limit.dt * dt_scale_, "rollback"};
+  return limit;
+}
+
+StepReport Stepper::step() {
+  StepReport report;
+  const TimeStepLimit limit = next_time_step();
+  double dt = limit.dt;
+  report.dt_bound = limit.reason;
+  last_good_ = world_.particles;
+  while (!advance(dt, report)) {
+    world_.particles = last_good_;
+    ++report.rollbacks;
+    std::ostringstream msg;
+    msg << "step " << world_.step << " at t=" << world_.time << " s rolled back (" << report.dt_bound
+        << "), retrying with dt=" << dt / 2;
+    events_.emit(world_.time, "rollback", msg.str());
+    dt *= 0.5;
+    dt_scale_ *= 0.5;
+    report.dt_bound = "rollback";
+    if (report.rollbacks > settings_.stability.max_rollbacks || dt < settings_.time_step.min_dt) {
+      throw SimulationFailure("simulation failed at t=" + std::to_string(world_.time) +
+                              " s: still unstable after " + std::to_string(report.rollbacks) +
+                              " rollbacks (dt=" + std::to_string(dt) + " s)");
+    }
+  }
+  if (report.rollbacks == 0) dt_scale_ = std::min(1.0, dt_scale_ * 2.0);
+  report.dt = dt;
+  world_.time += dt;
+  ++world_.step;
+  total_ += report.phase;
+  return report;
+}
+
+bool Stepper::advance(double dt, StepReport& report) {
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  PhaseTimes& t = report.phase;
+
+  auto t0 = Clock::now();
+  build_neighbors(true);
+  t.neighbors += seconds_since(t0);
+
+  // Explicit terms of every listed effect, then the temporary velocity and position.
+  t0 = Clock::now();
+  acc_.assign(n, Vec3::Zero());
+  {
+    const MpsOperators ops(world_, neighbors_);
+    const EffectContext ctx{world_, ops, dt};
+    for (auto& e : pipeline_) e->add_acceleration(ctx, acc_);
+  }
+  move_explicitly(dt, acc_);
+  if (settings_.collision.enabled) collide();
+  t.explicit_terms += seconds_since(t0);
+
+  t0 = Clock::now();
+  if (!neighbors_still_valid()) build_neighbors(false);
+  t.neighbors += seconds_since(t0);
+
+  solve_pressure(dt, report);
+
+  t0 = Clock::now();
+  correct_with_pressure_gradient(dt);
+  if (world_.domain.any_periodic()) {
+    for (auto& x : p.position) world_.domain.wrap(x);
+  }
+  if (!state_is_sane(dt, report)) return false;
+  {
+    const MpsOperators ops(world_, neighbors_);
+    const EffectContext ctx{world_, ops, dt};
+    for (auto& e : pipeline_) e->end_step(ctx, events_);
+  }
+  t.correction += seconds_since(t0);
+  return true;
+}
+
+void Stepper::build_neighbors(bool allow_reorder) {
+  const double radius = (world_.radii.largest() + settings_.neighbors.skin) * world_.spacing;
+  neighbors_.build(world_.particles.position, world_.domain, radius);
+  const int every = settings_.neighbors.reorder_interval;
+  if (allow_reorder && every > 0 && world_.step % every == 0) {
+    world_.particles.permute(neighbors_.cell_order());
+    neighbors_.build(world_.particles.position, world_.domain, radius);
+  }
+  built_at_ = world_.particles.position;
+}
+
+bool Stepper::neighbors_still_valid() const {
+  // Lists hold all pairs within re_max + skin: valid while no particle moved more than skin / 2.
+  const double half_skin = 0.5 * settings_.neighbors.skin * world_.spacing;
+  const auto& x = world_.particles.position;
+  const auto n = static_cast<Index>(x.size());
+  double max_d2 = 0.0;
+#pragma omp parallel for reduction(max : max_d2)
+  for (Index i = 0; i < n; ++i) {
+    max_d2 = std::max(max_d2, world_.domain.displacement(built_at_[i], x[i]).squaredNorm());
+  }
+  return max_d2 < half_skin * half_skin;
+}
+
+void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc) {
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (moves_freely(p.kind[i])) {
+      p.velocity[i] += acc[i] * dt;
+      p.position[i] += p.velocity[i] * dt;
+    } else {
+      p.velocity[i] = world_.materials[p.material[i]].wall_velocity;
+      p.position[i] += p.velocity[i] * dt;
+    }
+  }
+}
+
+void Stepper::collide() {
+  // Koshizuka's sample code: approaching pairs closer than the collision distance exchange
+  // momentum with a restitution coefficient; walls have infinite mass.
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  const double dc = settings_.collision.distance * world_.spacing;
+  const double e = settings_.collision.restitution;
+  std::vector<Vec3>& new_velocity = acc_;  // reuse the acceleration buffer
+  new_velocity = p.velocity;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    if (!moves_freely(p.kind[i])) continue;
+    const double mi = world_.materials[p.material[i]].density;
+    Vec3 u = p.velocity[i];
+    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const Index j = *jp;
+      const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);
+      const double dist = r.norm();
+      if (dist >= dc || dist <= 0.0) continue;
+      const Vec3 nrm = r / dist;
+      const double approach = (u - p.velocity[j]).dot(nrm);
+      if (approach <= 0.0) continue;
+      if (moves_freely(p.kind[j])) {
+        const double mj = world_.materials[p.material[j]].density;
+        u -= (1.0 + e) * mj / (mi + mj) * approach * nrm;
+      } else {
+        u -= (1.0 + e) * approach * nrm;
+      }
+    }
+    new_velocity[i] = u;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!moves_freely(p.kind[i])) continue;
+    p.velocity[i] = new_velocity[i];
+  }
+}
+
+void Stepper::solve_pressure(double dt, StepReport& report) {
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  auto t0 = Clock::now();
+  const double re = world_.re_number_density();
+  const MpsOperators ops(world_, neighbors_);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) p.number_density[i] = ops.number_density(i, re);
+  surface_.detect(world_);
+
+  const double n0 = world_.reference.n0_number_density;
+  double err = 0.0;
+#pragma omp parallel for reduction(max : err)
+  for (Index i = 0; i < n; ++i) {
+    if (moves_freely(p.kind[i]) && !p.on_surface[i]) {
+      err = std::max(err, std::abs(p.number_density[i] - n0) / n0);
+    }
+  }
+  report.max_density_error = err;
+
+  assemble_ppe(world_, neighbors_, settings_.pressure, dt, ppe_);
+  report.phase.ppe_assembly += seconds_since(t0);
+
+  t0 = Clock::now();
+  const SolveReport solved = solver_->solve(ppe_.A, ppe_.b, ppe_.p);
+  report.solver_iterations += solved.iterations;
+  report.solver_residual = solved.residual;
+  const bool clamp = settings_.pressure.clamp_negative;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const Index r = ppe_.row_of_particle[i];
+    double value = r >= 0 ? ppe_.p[r] : 0.0;
+    if (clamp && value < 0.0) value = 0.0;
+    p.pressure[i] = value;
+  }
+  report.phase.ppe_solve += seconds_since(t0);
+}
+
+void Stepper::correct_with_pressure_gradient(double dt) {
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  const MpsOperators ops(world_, neighbors_);
+  const auto not_dummy = [&](Index j) { return p.kind[j] != ParticleKind::Dummy; };
+  const double re = world_.re_gradient();
+
+  min_pressure_.resize(n);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    double pmin = p.pressure[i];
+    if (settings_.pressure.minimum_pressure_gradient) {
+      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+        const Index j = *jp;
+        if (!not_dummy(j)) continue;
+        if (world_.domain.displacement(p.position[i], p.position[j]).squaredNorm() < re * re) {
+          pmin = std::min(pmin, p.pressure[j]);
+        }
+      }
+    }
+    min_pressure_[i] = pmin;
+  }
+  std::vector<Vec3>& du = acc_;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    if (!moves_freely(p.kind[i])) {
+      du[i].setZero();
+      continue;
+    }
+    const double rho = world_.materials[p.material[i]].density;
+    du[i] = -dt / rho * ops.gradient(i, p.pressure, min_pressure_[i], not_dummy);  // Eq. 27
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    p.velocity[i] += du[i];
+    p.position[i] += du[i] * dt;
+  }
+}
+
+bool Stepper::state_is_sane(double dt, StepReport& report) const {
+  const auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  double umax = 0.0;
+  bool finite = true;
+#pragma omp parallel for reduction(max : umax) reduction(&& : finite)
+  for (Index i = 0; i < n; ++i) {
+    const bool ok = p.position[i].allFinite() && p.velocity[i].allFinite() &&
+                    std::isfinite(p.pressure[i]);
+    finite = finite && ok;
+    if (ok && moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
+  }
+  report.max_speed = umax;
+  if (!finite) return false;
+  if (umax > settings_.stability.max_speed) return false;
+  return umax * dt / world_.spacing <= settings_.stability.max_courant;
+}
+
+}  // namespace mps

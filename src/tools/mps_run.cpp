@@ -1,0 +1,144 @@
+// mps_run: runs a scene offline, with no ROS, and writes ParaView frames, probes and a summary.
+//   mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... [--no-frames] [--quiet]
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/scene.hpp"
+#include "mps_sim/sim/simulation_run.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};  // the only global: set by the SIGINT handler
+void on_signal(int) { g_stop = true; }
+
+void usage() {
+  std::cerr << "usage: mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... "
+               "[--no-frames] [--quiet]\n";
+}
+
+struct Args {
+  std::string scene, out = "out";
+  double duration = -1.0;
+  std::vector<std::string> overrides;
+  bool frames = true, quiet = false;
+};
+
+bool parse(int argc, char** argv, Args& a, std::string& error) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string s = argv[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= argc) {
+        error = std::string(flag) + " needs a value";
+        return "";
+      }
+      return argv[++k];
+    };
+    if (s == "--duration") {
+      const std::string v = value("--duration");
+      if (!error.empty()) return false;
+      try {
+        a.duration = std::stod(v);
+      } catch (...) {
+        error = "--duration: not a number: " + v;
+        return false;
+      }
+      if (!(a.duration > 0)) {
+        error = "--duration must be > 0";
+        return false;
+      }
+    } else if (s == "--out") {
+      a.out = value("--out");
+    } else if (s == "--set") {
+      a.overrides.push_back(value("--set"));
+    } else if (s == "--no-frames") {
+      a.frames = false;
+    } else if (s == "--quiet") {
+      a.quiet = true;
+    } else if (s == "-h" || s == "--help") {
+      usage();
+      std::exit(0);
+    } else if (!s.empty() && s[0] == '-') {
+      error = "unknown option " + s;
+      return false;
+    } else if (a.scene.empty()) {
+      a.scene = s;
+    } else {
+      error = "more than one scene file given";
+      return false;
+    }
+    if (!error.empty()) return false;
+  }
+  if (a.scene.empty()) error = "no scene file given";
+  return error.empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  std::string error;
+  if (!parse(argc, argv, args, error)) {
+    std::cerr << "mps_run: " << error << "\n";
+    usage();
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const auto registry = mps::EffectRegistry::builtin();
+    mps::Scene scene = mps::load_scene(args.scene, registry, args.overrides);
+    mps::RunOptions options;
+    options.duration = args.duration > 0 ? args.duration : scene.duration;
+    options.out_dir = args.out;
+    options.write_frames = args.frames;
+    options.stop = &g_stop;
+    mps::SimulationRun run(scene, options);
+    const auto t0 = std::chrono::steady_clock::now();
+    double last_print = -1.0;
+    const double t_start = scene.world->time;
+    const auto summary = run.run([&](const mps::StepReport& r) {
+      if (args.quiet) return true;
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (wall - last_print < 0.25) return true;
+      last_print = wall;
+      const double done = (scene.world->time - t_start) / options.duration;
+      const int bar = static_cast<int>(30 * std::min(1.0, done));
+      std::fprintf(stderr, "\r[%-30s] %3.0f%% t=%.3f s rtf=%.3f dt=%.2e (%s) it=%d  ",
+                   std::string(bar, '#').c_str(), 100 * done, scene.world->time,
+                   (scene.world->time - t_start) / wall, r.dt, r.dt_bound.c_str(),
+                   r.solver_iterations);
+      return true;
+    });
+    if (!args.quiet) std::fprintf(stderr, "\n");
+    const std::size_t n = summary.fluid + summary.wall + summary.dummy;
+    std::printf("%s: %zu particles (%zu fluid, %zu wall, %zu dummy), %lld steps, %.3f s simulated "
+                "in %.2f s (rtf %.3f), %.3g particle-steps/s\n",
+                scene.name.c_str(), n, summary.fluid, summary.wall, summary.dummy,
+                static_cast<long long>(summary.steps), summary.sim_time - t_start,
+                summary.wall_time, (summary.sim_time - t_start) / summary.wall_time,
+                double(n) * summary.steps / summary.wall_time);
+    std::printf("phases (s): neighbors %.2f, explicit %.2f, ppe assembly %.2f, ppe solve %.2f, "
+                "correction %.2f, output %.2f; results in %s/\n",
+                summary.phase.neighbors, summary.phase.explicit_terms, summary.phase.ppe_assembly,
+                summary.phase.ppe_solve, summary.phase.correction, summary.output_time,
+                args.out.c_str());
+    if (!summary.failure.empty()) {
+      std::cerr << "mps_run: " << summary.failure << "\n";
+      return 1;
+    }
+    if (!summary.stopped.empty()) {
+      std::cerr << "mps_run: " << summary.stopped << " (files are complete)\n";
+      return 130;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mps_run: " << e.what() << "\n";
+    return 1;
+  }
+}
