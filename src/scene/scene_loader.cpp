@@ -45,7 +45,7 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
       if (idx >= cur.size()) throw SceneError(file + ": --set " + path + ": no item " + parts[k]);
       next = cur[idx];
     } else {
-      if (!cur[parts[k]]) throw SceneError(file + ": --set " + path + ": no key '" + parts[k] + "'");
+      if (!cur[parts[k]]) cur[parts[k]] = YAML::Node(YAML::NodeType::Map);  // e.g. --set collision.enabled=false
       next = cur[parts[k]];
     }
     chain.push_back(next);
