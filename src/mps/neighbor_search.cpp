@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace mps {
 
 Index NeighborSearch::cell_of(const Vec3& x) const {
@@ -13,6 +15,35 @@ Index NeighborSearch::cell_of(const Vec3& x) const {
     c[a] = std::clamp<Index>(k, 0, cells_[a] - 1);
   }
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
+}
+
+template <typename Visit>
+void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
+  const Index ci = particle_cell_[i];
+  const Index cx = ci % cells_[0];
+  const Index cy = (ci / cells_[0]) % cells_[1];
+  const Index cz = ci / (cells_[0] * cells_[1]);
+  const Index c[3] = {cx, cy, cz};
+  const int reach[3] = {cells_[0] > 1 ? 1 : 0, cells_[1] > 1 ? 1 : 0, cells_[2] > 1 ? 1 : 0};
+  for (int dz = -reach[2]; dz <= reach[2]; ++dz) {
+    for (int dy = -reach[1]; dy <= reach[1]; ++dy) {
+      for (int dx = -reach[0]; dx <= reach[0]; ++dx) {
+        Index k[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          if (k[a] >= 0 && k[a] < cells_[a]) continue;
+          if (domain_->periodic[a] && a < domain_->dimension) {
+            k[a] = (k[a] + cells_[a]) % cells_[a];
+          } else {
+            inside = false;
+          }
+        }
+        if (!inside) continue;
+        const Index cell = (k[2] * cells_[1] + k[1]) * cells_[0] + k[0];
+        for (Index s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) visit(cell_order_[s]);
+      }
+    }
+  }
 }
 
 void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
@@ -64,58 +95,38 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
     for (Index i = 0; i < n; ++i) cell_order_[fill[particle_cell_[i]]++] = i;
   }
 
-  // Two passes: count, then fill.
+  // One pass: each thread searches a contiguous range of particles into its own buffer, then the
+  // buffers are concatenated in particle order (no second search for counting).
   counts_.assign(n, 0);
-  const double r2 = radius * radius;
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    Index c = 0;
-    for_each_candidate(i, [&](Index j) {
-      if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) ++c;
-    });
-    counts_[i] = c;
-  }
   offsets_.resize(n + 1);
-  offsets_[0] = 0;
-  for (Index i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
-  indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    std::size_t k = offsets_[i];
-    for_each_candidate(i, [&](Index j) {
-      if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
-        indices_[k++] = j;
-      }
-    });
-  }
-}
-
-template <typename Visit>
-void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
-  const Index ci = particle_cell_[i];
-  const Index cx = ci % cells_[0];
-  const Index cy = (ci / cells_[0]) % cells_[1];
-  const Index cz = ci / (cells_[0] * cells_[1]);
-  const Index c[3] = {cx, cy, cz};
-  const int reach[3] = {cells_[0] > 1 ? 1 : 0, cells_[1] > 1 ? 1 : 0, cells_[2] > 1 ? 1 : 0};
-  for (int dz = -reach[2]; dz <= reach[2]; ++dz) {
-    for (int dy = -reach[1]; dy <= reach[1]; ++dy) {
-      for (int dx = -reach[0]; dx <= reach[0]; ++dx) {
-        Index k[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-        bool inside = true;
-        for (int a = 0; a < 3; ++a) {
-          if (k[a] >= 0 && k[a] < cells_[a]) continue;
-          if (domain_->periodic[a] && a < domain_->dimension) {
-            k[a] = (k[a] + cells_[a]) % cells_[a];
-          } else {
-            inside = false;
-          }
+  const double r2 = radius * radius;
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads();
+    const int tid = omp_get_thread_num();
+#pragma omp single
+    thread_buffers_.resize(nt);
+    auto& local = thread_buffers_[tid];
+    local.clear();
+    const Index i0 = static_cast<Index>(std::int64_t(n) * tid / nt);
+    const Index i1 = static_cast<Index>(std::int64_t(n) * (tid + 1) / nt);
+    for (Index i = i0; i < i1; ++i) {
+      const std::size_t before = local.size();
+      for_each_candidate(i, [&](Index j) {
+        if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
+          local.push_back(j);
         }
-        if (!inside) continue;
-        const Index cell = (k[2] * cells_[1] + k[1]) * cells_[0] + k[0];
-        for (Index s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) visit(cell_order_[s]);
-      }
+      });
+      counts_[i] = static_cast<Index>(local.size() - before);
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      offsets_[0] = 0;
+      for (Index i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
+      indices_.resize(offsets_[n]);
+    }
+    std::copy(local.begin(), local.end(), indices_.begin() + offsets_[i0]);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/operators.hpp"
 
 namespace mps {
 
@@ -15,6 +16,8 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   const double a = 2.0 * world.dimension() /
                    (world.reference.lambda * world.reference.n0_laplacian);
   const double inv_dt2 = 1.0 / (dt * dt);
+  const bool mixed = settings.source == "mixed";
+  const MpsOperators ops(world, neighbors);
 
   auto& row = system.row_of_particle;
   auto& part = system.particle_of_row;
@@ -92,6 +95,7 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
       value[y + 1] = v;
     }
     system.b[k] = settings.relaxation * inv_dt2 * (p.number_density[i] - n0) / n0;
+    if (mixed) system.b[k] -= ops.divergence(i, p.velocity) / dt;
     system.p[k] = p.pressure[i];
   }
 }

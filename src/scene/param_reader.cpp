@@ -22,7 +22,8 @@ std::string ParamReader::where(const std::string& key) const {
   int ln = line();
   if (has(key)) ln = node_[key].Mark().line + 1;
   const std::string dotted = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
-  return file_ + ":" + std::to_string(ln) + ": " + dotted;
+  // Nodes made by a --set override have no line in the file.
+  return file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) + ": " + dotted;
 }
 
 void ParamReader::fail(const std::string& key, const std::string& what) const {
@@ -37,8 +38,10 @@ void ParamReader::expect_keys(std::initializer_list<const char*> allowed) const 
     if (!known) {
       std::ostringstream list;
       for (const char* a : allowed) list << (list.tellp() > 0 ? ", " : "") << a;
-      throw SceneError(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
-                       (path_.empty() ? key : path_ + "." + key) + ": unknown key (expected one of: " +
+      const int ln = kv.first.Mark().line + 1;
+      throw SceneError(file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) +
+                       ": " + (path_.empty() ? key : path_ + "." + key) +
+                       ": unknown key (expected one of: " +
                        list.str() + ")");
     }
   }

@@ -82,7 +82,8 @@ PressureSettings read_pressure(const ParamReader& r) {
   if (!r.has("pressure")) return s;
   const ParamReader p = r.child("pressure");
   p.expect_keys({"solver", "preconditioner", "tolerance", "max_iterations", "surface_threshold",
-                 "relaxation", "compressibility", "clamp_negative", "minimum_pressure_gradient"});
+                 "relaxation", "compressibility", "clamp_negative", "minimum_pressure_gradient",
+                 "source"});
   s.solver = p.text("solver", s.solver);
   if (s.solver != "cg" && s.solver != "cholmod") p.fail("solver", "expected cholmod or cg");
   s.preconditioner = p.text("preconditioner", s.preconditioner);
@@ -95,6 +96,8 @@ PressureSettings read_pressure(const ParamReader& r) {
   s.surface_threshold = p.positive("surface_threshold", s.surface_threshold);
   if (s.surface_threshold >= 1.0) p.fail("surface_threshold", "must be < 1");
   s.relaxation = p.positive("relaxation", s.relaxation);
+  s.source = p.text("source", s.source);
+  if (s.source != "density" && s.source != "mixed") p.fail("source", "expected density or mixed");
   s.compressibility = p.number("compressibility", s.compressibility);
   if (s.compressibility < 0.0) p.fail("compressibility", "must be >= 0");
   s.clamp_negative = p.flag("clamp_negative", s.clamp_negative);

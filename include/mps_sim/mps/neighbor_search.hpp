@@ -41,6 +41,7 @@ class NeighborSearch {
   std::vector<std::size_t> offsets_;
   std::vector<Index> indices_;
   std::vector<Index> counts_;
+  std::vector<std::vector<Index>> thread_buffers_;
 };
 
 }  // namespace mps

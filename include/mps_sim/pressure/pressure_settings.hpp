@@ -16,6 +16,10 @@ struct PressureSettings {
   // Compressibility kappa (1/Pa), adds kappa/dt^2 on the diagonal. Koshizuka's sample
   // code uses 0.45e-9 (water). It also makes closed fluid regions (no free surface) well posed.
   double compressibility = 0.45e-9;
+  // Source term: "density" is Eq. 28 of the chapter; "mixed" adds the velocity divergence,
+  // b = -div(u*)/dt + gamma/dt^2 (n* - n0)/n0 (Tanaka & Masunaga 2010), smoother pressure; use it
+  // with a small relaxation (0.01-0.05).
+  std::string source = "density";
   bool clamp_negative = true;         // p < 0 -> 0 after the solve (sample code)
   bool minimum_pressure_gradient = true;  // grad p with p_j - min_j p_j (sample code, stable)
 };

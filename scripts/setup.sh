@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs every Debian package mps_sim needs (build, tests, plots). Safe to run again: it only
+# calls apt-get when something is missing. Run as root (or with sudo available).
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake catkin            # compiler, CMake, catkin (Debian's ROS 1 build system)
+  libeigen3-dev libsuitesparse-dev        # linear algebra, CHOLMOD
+  libyaml-cpp-dev                         # scene files
+  libgtest-dev libbenchmark-dev           # tests, benchmarks
+  python3-matplotlib python3-numpy        # plots (run with /usr/bin/python3)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#PACKAGES[@]} packages present"
+fi
