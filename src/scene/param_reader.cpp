@@ -6,8 +6,12 @@
 
 namespace mps {
 
-ParamReader::ParamReader(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+ParamReader::ParamReader(YAML::Node node, std::string file, std::string path,
+                         std::shared_ptr<const std::set<std::string>> overridden)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      overridden_(std::move(overridden)) {
   if (!node_.IsMap()) {
     throw SceneError(file_ + ":" + std::to_string(line()) + ": " + (path_.empty() ? "scene" : path_) +
                      ": expected a mapping of keys");
@@ -22,7 +26,8 @@ std::string ParamReader::where(const std::string& key) const {
   int ln = line();
   if (has(key)) ln = node_[key].Mark().line + 1;
   const std::string dotted = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
-  // Nodes made by a --set override have no line in the file.
+  // A value given with --set has no line in the file: say where it came from instead.
+  if (overridden_ && overridden_->count(dotted)) return file_ + " (--set): " + dotted;
   return file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) + ": " + dotted;
 }
 
@@ -131,7 +136,7 @@ double ParamReader::positive(const std::string& key, double fallback) const {
 ParamReader ParamReader::child(const std::string& key) const {
   const YAML::Node n = at(key);
   if (!n.IsMap()) fail(key, "expected a mapping of keys");
-  return ParamReader(n, file_, path_.empty() ? key : path_ + "." + key);
+  return ParamReader(n, file_, path_.empty() ? key : path_ + "." + key, overridden_);
 }
 
 std::vector<ParamReader> ParamReader::sequence(const std::string& key) const {
@@ -145,7 +150,7 @@ std::vector<ParamReader> ParamReader::sequence(const std::string& key) const {
       throw SceneError(file_ + ":" + std::to_string(n[k].Mark().line + 1) + ": " + p +
                        ": expected a mapping of keys");
     }
-    out.emplace_back(n[k], file_, p);
+    out.emplace_back(n[k], file_, p, overridden_);
   }
   return out;
 }

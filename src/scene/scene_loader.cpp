@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cctype>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -12,7 +15,9 @@ namespace {
 
 // ---- --set overrides --------------------------------------------------------------------------
 
-void apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+// Applies "a.b[2].c=value" and returns the key in the dotted form errors use ("a.b[2].c").
+std::string apply_override(YAML::Node root, const std::string& file,
+                           const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw SceneError(file + ": --set " + assignment + ": expected key=value");
@@ -58,6 +63,12 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
   } else {
     parent[parts.back()] = value;
   }
+  std::string dotted;
+  for (const auto& part : parts) {
+    const bool index = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
+    dotted += index ? "[" + part + "]" : (dotted.empty() ? part : "." + part);
+  }
+  return dotted;
 }
 
 // ---- settings blocks --------------------------------------------------------------------------
@@ -339,8 +350,9 @@ double available_memory_bytes() {
 
 Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry& registry,
                   const std::vector<std::string>& overrides) {
-  for (const auto& o : overrides) apply_override(root, file, o);
-  const ParamReader r(root, file, "");
+  auto overridden = std::make_shared<std::set<std::string>>();
+  for (const auto& o : overrides) overridden->insert(apply_override(root, file, o));
+  const ParamReader r(root, file, "", overridden);
   r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
                  "pressure", "collision", "neighbors", "stability", "materials", "bodies",
                  "effects", "probes", "output", "limits"});

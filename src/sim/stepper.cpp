@@ -110,6 +110,14 @@ bool Stepper::advance(double dt, StepReport& report) {
   t.neighbors += seconds_since(t0);
 
   solve_pressure(dt, report);
+  if (!report.solver_converged) {
+    // A failed factorisation (matrix not positive definite) or a CG that did not reach its
+    // tolerance: the pressure cannot be trusted, so the step is rolled back with a smaller dt.
+    events_.emit(world_.time, "solver_not_converged",
+                 solver_->name() + " did not converge (residual " +
+                     std::to_string(report.solver_residual) + ")");
+    return false;
+  }
 
   t0 = Clock::now();
   correct_with_pressure_gradient(dt);
@@ -230,6 +238,7 @@ void Stepper::solve_pressure(double dt, StepReport& report) {
   const SolveReport solved = solver_->solve(ppe_.A, ppe_.b, ppe_.p);
   report.solver_iterations += solved.iterations;
   report.solver_residual = solved.residual;
+  report.solver_converged = solved.converged;
   const bool clamp = settings_.pressure.clamp_negative;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {

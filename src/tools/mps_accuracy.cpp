@@ -1,1 +1,532 @@
-int main() { return 0; }
+// mps_accuracy: what accuracy costs in time (DESIGN.md section 8).
+//
+//   mps_accuracy [--quick] [--out DIR] [--problem NAME]... [--threads N] [--scenes-dir DIR]
+//                [--list]
+//
+// Runs reference problems over the dials that matter and writes DIR/accuracy.csv, one row per
+// (problem, dial setting):
+//   problem, dial, value, solver, tolerance, spacing, dt, courant, error, error_reference,
+//   wall_time_per_sim_second, particles, cpu_time_per_sim_second, status
+// scripts/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
+//
+//   * error_reference says what the error is measured against (and its unit).
+//   * wall_time_per_sim_second = wall seconds of stepping (probe sampling excluded, no files are
+//     written) per simulated second. Timings use --threads OpenMP threads (default 1: on a
+//     shared, loaded machine one thread per run gives far steadier numbers than oversubscribed
+//     OpenMP barriers; pass --threads 0 for the OpenMP default).
+//   * cpu_time_per_sim_second: process CPU time (all threads) per simulated second; with one
+//     thread it is what the wall time would be on an idle machine, and it is much less noisy.
+//   * courant = U dt / l0 with the problem's velocity scale U = sqrt(2 g H), H = 0.5 m (the water
+//     height of both problems; for the tank it is the speed a disturbance would reach).
+//   * A run shorter than 2 s of wall time is repeated (up to 5 runs, 2 s in all) and the fastest
+//     time is kept: short runs are noisy on a shared machine.
+//   * Settings that occur under several dials (the baseline) are run once and reported under each.
+//
+// Problems (one function each; add a new one to problems()):
+//   hydrostatic_2d  config/scenes/hydrostatic_2d.yaml, 1 s: relative error of the pressure at
+//                   mid depth (0.25, 0.25), averaged over the second half of the run, vs rho g h.
+//   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
+//                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
+//                   (l0 = 0.00625 m, dt scaled), computed once and cached as
+//                   DIR/reference_dam_break_2d_l0_0.00625.csv (rerun if its settings change).
+//
+// Dials (the table in dial_settings(); baseline l0 = 0.025 m, dt = 1 ms, cg + incomplete Cholesky,
+// tolerance 1e-8, as in the scene files):
+//   spacing    0.05, 0.025, 0.0125 m with dt scaled with l0 (constant Courant number)
+//   dt         2e-3, 1e-3, 5e-4 s at l0 = 0.025 m
+//   solver     cholmod (direct); cg + jacobi; cg + incomplete_cholesky (tolerance 1e-8)
+//   tolerance  cg relative residual 1e-4, 1e-6, 1e-8, with either preconditioner
+// --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
+// shared with the full run through the cache.
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/scene.hpp"
+#include "mps_sim/sim/simulation_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kG = 9.81;  // |g| of both scene files
+
+std::string fmt(double x, const char* f = "%.6g") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+// ---- dial settings --------------------------------------------------------------------------------
+
+struct Setting {
+  std::string dial, value;  // e.g. "spacing", "0.0125"
+  double spacing = 0.025;
+  double dt = 1e-3;
+  std::string solver = "cg";
+  std::string preconditioner = "incomplete_cholesky";
+  double tolerance = 1e-8;
+  bool quick = false;  // part of the --quick subset
+
+  std::string solver_label() const {
+    return solver == "cholmod" ? "cholmod" : "cg+" + preconditioner;
+  }
+  // --set style overrides; every dial is set explicitly, so the scene files' values don't matter.
+  std::vector<std::string> overrides() const {
+    std::vector<std::string> o{"spacing=" + fmt(spacing, "%.12g"), "time_step.mode=fixed",
+                               "time_step.dt=" + fmt(dt, "%.12g"), "pressure.solver=" + solver};
+    if (solver == "cg") {
+      o.push_back("pressure.preconditioner=" + preconditioner);
+      o.push_back("pressure.tolerance=" + fmt(tolerance, "%.12g"));
+    }
+    return o;
+  }
+};
+
+Setting baseline() { return Setting{}; }
+
+// The table of dial settings. A new dial is a new block here (and, if it needs a scene key
+// that Setting doesn't know, a field in Setting and a line in Setting::overrides()).
+std::vector<Setting> dial_settings() {
+  std::vector<Setting> t;
+  for (double l0 : {0.05, 0.025, 0.0125}) {
+    Setting s = baseline();
+    s.dial = "spacing";
+    s.value = fmt(l0);
+    s.spacing = l0;
+    s.dt = baseline().dt * l0 / baseline().spacing;  // constant Courant number
+    s.quick = l0 >= 0.025;
+    t.push_back(s);
+  }
+  for (double dt : {2e-3, 1e-3, 5e-4}) {
+    Setting s = baseline();
+    s.dial = "dt";
+    s.value = fmt(dt);
+    s.dt = dt;
+    s.quick = dt >= 1e-3;
+    t.push_back(s);
+  }
+  for (const char* solver : {"cholmod", "cg+jacobi", "cg+incomplete_cholesky"}) {
+    Setting s = baseline();
+    s.dial = "solver";
+    s.value = solver;
+    if (std::string(solver) == "cholmod") {
+      s.solver = "cholmod";
+    } else {
+      s.solver = "cg";
+      s.preconditioner = std::string(solver).substr(3);
+    }
+    s.quick = std::string(solver) != "cg+jacobi";
+    t.push_back(s);
+  }
+  for (const char* pre : {"incomplete_cholesky", "jacobi"}) {
+    for (double tol : {1e-4, 1e-6, 1e-8}) {
+      Setting s = baseline();
+      s.dial = "tolerance";
+      s.value = fmt(tol) + " (" + pre + ")";
+      s.preconditioner = pre;
+      s.tolerance = tol;
+      s.quick = std::string(pre) == "incomplete_cholesky" && tol != 1e-6;
+      t.push_back(s);
+    }
+  }
+  return t;
+}
+
+// ---- running a scene ----------------------------------------------------------------------------
+
+struct Context {
+  std::string scenes_dir, out_dir;
+  // Short runs are noisy on a shared machine: a run is repeated (same result, it is
+  // deterministic) until this many wall seconds are spent on it, at most max_repeats times, and
+  // the fastest stepping time is kept.
+  double timing_seconds = 2.0;
+  int max_repeats = 5;
+};
+
+struct Simulated {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  mps::RunSummary summary;
+  double t_start = 0.0;
+  double stepping_wall = 0.0;  // s, probe sampling excluded
+  double cpu = 0.0;            // s of process CPU time over the run (all threads)
+  long particles = 0;
+  double fluid_density = 0.0;
+};
+
+Simulated simulate_once(const std::string& scene_file, const std::vector<std::string>& overrides,
+                        double duration) {
+  const auto registry = mps::EffectRegistry::builtin();
+  mps::Scene scene = mps::load_scene(scene_file, registry, overrides);
+  Simulated out;
+  out.particles = static_cast<long>(scene.world->particles.size());
+  out.t_start = scene.world->time;
+  for (const auto& m : scene.world->materials) {
+    if (m.behaviour == mps::Behaviour::Fluid) {
+      out.fluid_density = m.density;
+      break;
+    }
+  }
+  mps::RunOptions options;
+  options.duration = duration;  // out_dir empty: no files
+  mps::SimulationRun run(scene, options);
+  const std::clock_t c0 = std::clock();
+  out.summary = run.run();
+  out.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  out.columns = run.probe_columns();
+  out.rows = run.probe_rows();
+  out.stepping_wall = out.summary.wall_time - out.summary.output_time;
+  return out;
+}
+
+Simulated simulate(const Context& ctx, const std::string& scene_file,
+                   const std::vector<std::string>& overrides, double duration) {
+  Simulated best = simulate_once(scene_file, overrides, duration);
+  double spent = best.summary.wall_time;
+  for (int k = 1; k < ctx.max_repeats && spent < ctx.timing_seconds && best.summary.failure.empty();
+       ++k) {
+    const Simulated again = simulate_once(scene_file, overrides, duration);
+    spent += again.summary.wall_time;
+    best.stepping_wall = std::min(best.stepping_wall, again.stepping_wall);
+    best.cpu = std::min(best.cpu, again.cpu);
+  }
+  return best;
+}
+
+std::size_t column(const Simulated& s, const std::string& name) {
+  const auto it = std::find(s.columns.begin(), s.columns.end(), name);
+  if (it == s.columns.end()) throw std::runtime_error("probe column '" + name + "' missing");
+  return static_cast<std::size_t>(it - s.columns.begin());
+}
+
+// ---- problems -----------------------------------------------------------------------------------------
+
+struct Outcome {
+  double error = kNaN;
+  std::string reference;  // what error is compared with, and its unit
+  double wall_per_sim_second = kNaN;
+  double cpu_per_sim_second = kNaN;
+  long particles = 0;
+  std::string status = "ok";
+};
+
+Outcome finish(const Simulated& s, double duration) {
+  Outcome o;
+  o.particles = s.particles;
+  const double simulated = std::max(1e-12, s.summary.sim_time - s.t_start);
+  o.wall_per_sim_second = s.stepping_wall / simulated;
+  o.cpu_per_sim_second = s.cpu / simulated;
+  if (!s.summary.failure.empty()) o.status = "failed: " + s.summary.failure;
+  if (s.summary.sim_time - s.t_start < duration - 1e-9 && o.status == "ok") o.status = "incomplete";
+  return o;
+}
+
+// (a) Hydrostatic tank: time-averaged pressure at mid depth vs rho g h.
+Outcome hydrostatic_2d(const Setting& setting, Context& ctx) {
+  const double duration = 1.0, depth = 0.25;  // probe at (0.25, 0.25), water surface at y = 0.5
+  auto ov = setting.overrides();
+  ov.push_back("probes=[{type: pressure_at, name: p_mid, point: [0.25, 0.25]}]");
+  ov.push_back("output.probe_every=1");
+  const Simulated s = simulate(ctx, ctx.scenes_dir + "/hydrostatic_2d.yaml", ov, duration);
+  Outcome o = finish(s, duration);
+  const double expected = s.fluid_density * kG * depth;
+  o.reference = "rho g h = " + fmt(expected, "%.1f") +
+                " Pa at mid depth h=0.25 m; relative error of the mean over the second half";
+  const std::size_t c = column(s, "p_mid");
+  double sum = 0.0;
+  long n = 0;
+  const double t_half = s.t_start + 0.5 * (s.summary.sim_time - s.t_start);
+  for (const auto& row : s.rows) {
+    if (row[0] >= t_half - 1e-12) {
+      sum += row[c];
+      ++n;
+    }
+  }
+  if (n > 0 && o.status == "ok") o.error = std::abs(sum / n - expected) / expected;
+  return o;
+}
+
+// (b) Dam break front: RMS of x(t) - x_ref(t) over [0, 0.3] s.
+struct Series {
+  std::vector<double> t, x;
+  double at(double time) const {  // linear interpolation, clamped
+    if (t.empty()) return kNaN;
+    if (time <= t.front()) return x.front();
+    if (time >= t.back()) return x.back();
+    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+    const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
+    return (1 - w) * x[k - 1] + w * x[k];
+  }
+};
+
+constexpr double kDamDuration = 0.3;
+const std::string kFrontProbe = "probes=[{type: max_coordinate, name: front_x, material: water, axis: x}]";
+
+// The front probe gives the largest particle centre; a particle stands for a cell of width l0,
+// so the water ends l0/2 further (x(0) = 0.25 m = a at every spacing). Without this the spacing
+// dial would mostly measure the lattice offset l0/2 - l0_ref/2 rather than the dynamics.
+Series dam_front(const Simulated& s, double spacing) {
+  Series f;
+  const std::size_t c = column(s, "front_x");
+  for (const auto& row : s.rows) {
+    f.t.push_back(row[0] - s.t_start);
+    f.x.push_back(row[c] + 0.5 * spacing);
+  }
+  return f;
+}
+
+Setting dam_reference_setting() {
+  Setting s = baseline();
+  s.spacing = 0.00625;
+  s.dt = baseline().dt * s.spacing / baseline().spacing;
+  return s;
+}
+
+const Series& dam_reference(Context& ctx) {
+  static Series ref;
+  static bool ready = false;
+  if (ready) return ref;
+  const Setting rs = dam_reference_setting();
+  auto ov = rs.overrides();
+  ov.push_back(kFrontProbe);
+  ov.push_back("output.probe_every=1");
+  // The cache stores the front with the l0/2 of dam_front included.
+  std::string key = "# reference front (max x + l0/2): dam_break_2d.yaml duration " + fmt(kDamDuration);
+  for (const auto& s : ov) key += " --set " + s;
+  const std::string path = ctx.out_dir + "/reference_dam_break_2d_l0_0.00625.csv";
+  {
+    std::ifstream in(path);
+    std::string first, header, line;
+    if (in && std::getline(in, first) && first == key && std::getline(in, header)) {
+      while (std::getline(in, line)) {
+        double t = 0, x = 0;
+        if (std::sscanf(line.c_str(), "%lf,%lf", &t, &x) == 2) {
+          ref.t.push_back(t);
+          ref.x.push_back(x);
+        }
+      }
+      if (!ref.t.empty() && ref.t.back() >= kDamDuration - 1e-9) {
+        std::fprintf(stderr, "  reference: cached %s (%zu samples)\n", path.c_str(), ref.t.size());
+        ready = true;
+        return ref;
+      }
+      ref = Series{};
+    }
+  }
+  std::fprintf(stderr, "  reference: running dam_break_2d at l0=0.00625, dt=%g ... ", rs.dt);
+  const auto t0 = Clock::now();
+  const Simulated s = simulate_once(ctx.scenes_dir + "/dam_break_2d.yaml", ov, kDamDuration);
+  if (!s.summary.failure.empty()) {
+    throw std::runtime_error("dam break reference run failed: " + s.summary.failure);
+  }
+  ref = dam_front(s, rs.spacing);
+  std::fprintf(stderr, "%.1f s, %ld particles\n", since(t0), s.particles);
+  std::ofstream out(path);
+  out << key << "\ntime,front_x\n";
+  for (std::size_t k = 0; k < ref.t.size(); ++k) out << fmt(ref.t[k], "%.9g") << "," << fmt(ref.x[k], "%.9g") << "\n";
+  ready = true;
+  return ref;
+}
+
+Outcome dam_break_2d(const Setting& setting, Context& ctx) {
+  const Series& ref = dam_reference(ctx);
+  auto ov = setting.overrides();
+  ov.push_back(kFrontProbe);
+  ov.push_back("output.probe_every=1");
+  const Simulated s = simulate(ctx, ctx.scenes_dir + "/dam_break_2d.yaml", ov, kDamDuration);
+  Outcome o = finish(s, kDamDuration);
+  o.reference = "converged run l0=0.00625 (dt " + fmt(dam_reference_setting().dt) +
+                " s); RMS of front x(t) - x_ref(t) in m over t in [0, 0.3] s; front = max x of water + l0/2";
+  const Series f = dam_front(s, setting.spacing);
+  double sum = 0.0;
+  long n = 0;
+  for (std::size_t k = 0; k < f.t.size(); ++k) {
+    if (f.t[k] > kDamDuration + 1e-9) break;
+    const double d = f.x[k] - ref.at(f.t[k]);
+    sum += d * d;
+    ++n;
+  }
+  if (n > 0 && o.status == "ok") o.error = std::sqrt(sum / n);
+  return o;
+}
+
+struct Problem {
+  std::string name;
+  double velocity_scale;  // U of the Courant number U dt / l0
+  Outcome (*run)(const Setting&, Context&);
+};
+
+std::vector<Problem> problems() {
+  const double u = std::sqrt(2.0 * kG * 0.5);
+  return {{"hydrostatic_2d", u, &hydrostatic_2d}, {"dam_break_2d", u, &dam_break_2d}};
+}
+
+// ---- main -------------------------------------------------------------------------------------------
+
+std::string find_scenes_dir(const std::string& given) {
+  if (!given.empty()) return given;
+  std::vector<fs::path> candidates{"config/scenes"};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path().parent_path() / "config/scenes");
+    candidates.push_back(exe.parent_path().parent_path().parent_path() / "share/mps_sim/config/scenes");
+  }
+  candidates.push_back(fs::path(__FILE__).parent_path().parent_path().parent_path() / "config/scenes");
+  for (const auto& c : candidates) {
+    if (fs::exists(c / "dam_break_2d.yaml")) return c.string();
+  }
+  return "config/scenes";
+}
+
+std::string csv_text(std::string s) {
+  std::replace(s.begin(), s.end(), '"', '\'');
+  return "\"" + s + "\"";
+}
+
+void usage() {
+  std::cerr << "usage: mps_accuracy [--quick] [--out DIR] [--problem NAME]... [--threads N] "
+               "[--scenes-dir DIR] [--list]\n"
+               "  writes DIR/accuracy.csv (default DIR: out/accuracy); --quick: CI subset;\n"
+               "  --threads: OpenMP threads per run (default 1, 0 = OpenMP default)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false, list = false;
+  std::string out_dir = "out/accuracy", scenes_given;
+  std::vector<std::string> only;
+  int threads = 1;
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string s = argv[k];
+      auto value = [&]() -> std::string {
+        if (k + 1 >= argc) throw std::invalid_argument(s + " needs a value");
+        return argv[++k];
+      };
+      if (s == "--quick") {
+        quick = true;
+      } else if (s == "--out") {
+        out_dir = value();
+      } else if (s == "--problem") {
+        only.push_back(value());
+      } else if (s == "--threads") {
+        threads = std::stoi(value());
+        if (threads < 0) throw std::invalid_argument("--threads must be >= 0");
+      } else if (s == "--scenes-dir") {
+        scenes_given = value();
+      } else if (s == "--list") {
+        list = true;
+      } else if (s == "-h" || s == "--help") {
+        usage();
+        return 0;
+      } else {
+        throw std::invalid_argument("unknown option " + s);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "mps_accuracy: " << e.what() << "\n";
+    usage();
+    return 2;
+  }
+  const auto all_problems = problems();
+  for (const auto& name : only) {
+    if (std::none_of(all_problems.begin(), all_problems.end(),
+                     [&](const Problem& p) { return p.name == name; })) {
+      std::cerr << "mps_accuracy: unknown problem '" << name << "'\n";
+      return 2;
+    }
+  }
+  std::vector<Setting> settings;
+  for (const auto& s : dial_settings()) {
+    if (!quick || s.quick) settings.push_back(s);
+  }
+  if (list) {
+    for (const auto& p : all_problems) std::printf("problem %s\n", p.name.c_str());
+    for (const auto& s : settings) {
+      std::printf("dial %-9s %-28s", s.dial.c_str(), s.value.c_str());
+      for (const auto& o : s.overrides()) std::printf(" --set %s", o.c_str());
+      std::printf("\n");
+    }
+    return 0;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+
+  Context ctx{find_scenes_dir(scenes_given), out_dir};
+  try {
+    fs::create_directories(out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "mps_accuracy: " << e.what() << "\n";
+    return 1;
+  }
+  const std::string csv_path = out_dir + "/accuracy.csv";
+  std::ofstream csv(csv_path);
+  if (!csv) {
+    std::cerr << "mps_accuracy: cannot write " << csv_path << "\n";
+    return 1;
+  }
+  csv << "problem,dial,value,solver,tolerance,spacing,dt,courant,error,error_reference,"
+         "wall_time_per_sim_second,particles,cpu_time_per_sim_second,status\n";
+
+  std::fprintf(stderr, "mps_accuracy: %s, %zu dial settings, %d OpenMP thread(s), scenes in %s\n",
+               quick ? "quick" : "full", settings.size(), omp_get_max_threads(),
+               ctx.scenes_dir.c_str());
+  const auto t_all = Clock::now();
+  int failures = 0;
+  std::printf("%-15s %-9s %-28s %12s %12s %9s\n", "problem", "dial", "value", "error",
+              "wall/sim-s", "particles");
+  for (const auto& problem : all_problems) {
+    if (!only.empty() && std::find(only.begin(), only.end(), problem.name) == only.end()) continue;
+    std::map<std::string, Outcome> done;  // settings shared between dials run once
+    for (const auto& s : settings) {
+      std::string key;
+      for (const auto& o : s.overrides()) key += o + ";";
+      auto it = done.find(key);
+      if (it == done.end()) {
+        std::fprintf(stderr, "  %s %s=%s ...\n", problem.name.c_str(), s.dial.c_str(),
+                     s.value.c_str());
+        Outcome o;
+        try {
+          o = problem.run(s, ctx);
+        } catch (const std::exception& e) {
+          o.status = std::string("failed: ") + e.what();
+        }
+        it = done.emplace(key, o).first;
+      }
+      const Outcome& o = it->second;
+      if (o.status != "ok") ++failures;
+      csv << problem.name << "," << s.dial << "," << csv_text(s.value) << "," << s.solver_label()
+          << "," << (s.solver == "cg" ? fmt(s.tolerance) : "") << "," << fmt(s.spacing) << ","
+          << fmt(s.dt) << "," << fmt(problem.velocity_scale * s.dt / s.spacing, "%.4g") << ","
+          << fmt(o.error) << "," << csv_text(o.reference) << "," << fmt(o.wall_per_sim_second)
+          << "," << o.particles << "," << fmt(o.cpu_per_sim_second) << "," << csv_text(o.status)
+          << "\n";
+      csv.flush();
+      std::printf("%-15s %-9s %-28s %12.4g %12.4g %9ld %s\n", problem.name.c_str(),
+                  s.dial.c_str(), s.value.c_str(), o.error, o.wall_per_sim_second, o.particles,
+                  o.status == "ok" ? "" : o.status.c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf("wrote %s in %.1f s\n", csv_path.c_str(), since(t_all));
+  return failures == 0 ? 0 : 1;
+}

@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,7 +16,9 @@ namespace mps {
 
 class ParamReader {
  public:
-  ParamReader(YAML::Node node, std::string file, std::string path);
+  // overridden: dotted keys set on the command line (--set), named as such in errors.
+  ParamReader(YAML::Node node, std::string file, std::string path,
+              std::shared_ptr<const std::set<std::string>> overridden = nullptr);
 
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
@@ -50,6 +54,7 @@ class ParamReader {
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  std::shared_ptr<const std::set<std::string>> overridden_;
 };
 
 }  // namespace mps

@@ -42,6 +42,7 @@ struct StepReport {
   int rollbacks = 0;
   int solver_iterations = 0;
   double solver_residual = 0.0;
+  bool solver_converged = true;
   double max_density_error = 0.0;  // max |n* - n0| / n0 over interior fluid particles
   double max_speed = 0.0;
   PhaseTimes phase;

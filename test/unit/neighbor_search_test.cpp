@@ -1,0 +1,122 @@
+// The cell-grid neighbour search must find exactly the pairs a brute-force O(N^2) search finds.
+// Exact set equality (no tolerance): both use the same distance function (Domain::displacement)
+// and the same strict test |r_ij| < radius, and random points almost surely never sit at exactly
+// the radius, so any difference is a bug in the grid (missed cells, wrapping, duplicates).
+#include "mps_sim/mps/neighbor_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "mps_sim/mps/domain.hpp"
+
+namespace mps {
+namespace {
+
+std::vector<Vec3> random_points(std::size_t n, const Domain& domain, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Vec3> x(n, Vec3::Zero());
+  for (auto& p : x) {
+    for (int a = 0; a < domain.dimension; ++a) {
+      std::uniform_real_distribution<double> u(domain.min[a], domain.max[a]);
+      p[a] = u(rng);
+    }
+  }
+  return x;
+}
+
+std::vector<std::vector<Index>> brute_force(const std::vector<Vec3>& x, const Domain& domain,
+                                            double radius) {
+  std::vector<std::vector<Index>> out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      if (i != j && domain.displacement(x[i], x[j]).norm() < radius) {
+        out[i].push_back(static_cast<Index>(j));
+      }
+    }
+  }
+  return out;
+}
+
+void expect_same_sets(const std::vector<Vec3>& x, const Domain& domain, double radius) {
+  NeighborSearch grid;
+  grid.build(x, domain, radius);
+  const auto expected = brute_force(x, domain, radius);
+  ASSERT_EQ(grid.size(), x.size());
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<Index> found(grid.begin(i), grid.end(i));
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, expected[i]) << "particle " << i;
+    pairs += expected[i].size();
+  }
+  EXPECT_EQ(grid.total_pairs(), pairs);
+  EXPECT_GT(pairs, x.size());  // the case is not trivial: several neighbours per particle
+
+  // cell_order() is a permutation of all particles.
+  std::vector<Index> order = grid.cell_order();
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], static_cast<Index>(k));
+}
+
+Domain box(int dimension, const Vec3& lo, const Vec3& hi) {
+  Domain d;
+  d.dimension = dimension;
+  d.min = lo;
+  d.max = hi;
+  return d;
+}
+
+TEST(NeighborSearch, MatchesBruteForce2D) {
+  const Domain d = box(2, Vec3(-0.3, 0.1, 0.0), Vec3(0.7, 0.65, 0.0));
+  expect_same_sets(random_points(1500, d, 1), d, 0.062);
+}
+
+TEST(NeighborSearch, MatchesBruteForce3D) {
+  const Domain d = box(3, Vec3(0.0, -0.2, 0.1), Vec3(0.4, 0.3, 0.35));
+  expect_same_sets(random_points(2000, d, 2), d, 0.05);
+}
+
+TEST(NeighborSearch, RadiusLargerThanTheCloud) {
+  // A single cell per axis: every pair is a neighbour.
+  const Domain d = box(3, Vec3::Zero(), Vec3(0.1, 0.1, 0.1));
+  expect_same_sets(random_points(60, d, 3), d, 1.0);
+}
+
+TEST(NeighborSearch, PeriodicAxis2D) {
+  // The periodic length 1.0 is not a multiple of the radius (0.07): the cells are stretched.
+  Domain d = box(2, Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.4, 0.0));
+  d.periodic = {true, false, false};
+  const auto x = random_points(1500, d, 4);
+  expect_same_sets(x, d, 0.07);
+
+  // The wrap really happens: some pair is close only through the periodic boundary.
+  NeighborSearch grid;
+  grid.build(x, d, 0.07);
+  bool across = false;
+  for (std::size_t i = 0; i < x.size() && !across; ++i) {
+    for (const Index* j = grid.begin(i); j != grid.end(i); ++j) {
+      if (std::abs(x[*j].x() - x[i].x()) > 0.5) across = true;
+    }
+  }
+  EXPECT_TRUE(across);
+}
+
+TEST(NeighborSearch, PeriodicTwoAxes3D) {
+  // Three cells on both periodic axes (x: 0.25 / 0.08, z: 0.3 / 0.08): the fewest the grid accepts.
+  Domain d = box(3, Vec3(-0.1, 0.0, 0.0), Vec3(0.15, 0.3, 0.3));
+  d.periodic = {true, false, true};
+  expect_same_sets(random_points(1500, d, 5), d, 0.08);
+}
+
+TEST(NeighborSearch, RejectsTooShortPeriodicAxis) {
+  Domain d = box(2, Vec3::Zero(), Vec3(0.2, 1.0, 0.0));
+  d.periodic = {true, false, false};
+  NeighborSearch grid;
+  EXPECT_THROW(grid.build(random_points(10, d, 6), d, 0.1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mps

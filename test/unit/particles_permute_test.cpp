@@ -1,0 +1,133 @@
+// Particles::permute moves every per-particle array, the effects' fields included, so each value
+// stays with its particle id. Every field is filled with a distinct function of the id, so after
+// any permutation each field can be checked against the id now at that index (exact equality:
+// values are only moved, never computed).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "mps_sim/mps/particles.hpp"
+
+namespace mps {
+namespace {
+
+constexpr int kCount = 257;
+
+Vec3 position_of(std::int64_t id) {
+  return Vec3(id, 2.0 * id, -0.5 * id);
+}
+Vec3 velocity_of(std::int64_t id) {
+  return Vec3(-1.0 * id, 0.25 * id, 3.0);
+}
+Vec3 stress_of(std::int64_t id) {
+  return Vec3(0.1 * id, id * id, -7.0 * id);
+}
+double damage_of(std::int64_t id) {
+  return 1.0 / (1.0 + id);
+}
+ParticleKind kind_of(std::int64_t id) {
+  return static_cast<ParticleKind>(id % 3);
+}
+
+// Half the particles exist before the effect fields are added and half after, as when an effect
+// is constructed after the bodies are filled and particles are added later (inflow).
+Particles make_particles() {
+  Particles p;
+  auto fill = [&p](Index i) {
+    const std::int64_t id = p.id[i];
+    p.velocity[i] = velocity_of(id);
+    p.pressure[i] = 10.0 * id;
+    p.number_density[i] = 0.01 * id;
+    p.on_surface[i] = id % 2;
+  };
+  for (int k = 0; k < kCount / 2; ++k) {
+    fill(p.add(position_of(k), kind_of(k), k % 5));
+  }
+  p.add_scalar_field("damage", -1.0);
+  p.add_vector_field("stress", Vec3::Constant(-1.0));
+  for (int k = kCount / 2; k < kCount; ++k) fill(p.add(position_of(k), kind_of(k), k % 5));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.scalar_field("damage")[i] = damage_of(p.id[i]);
+    p.vector_field("stress")[i] = stress_of(p.id[i]);
+  }
+  return p;
+}
+
+void expect_consistent(Particles& p) {
+  ASSERT_EQ(p.size(), static_cast<std::size_t>(kCount));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::int64_t id = p.id[i];
+    SCOPED_TRACE("index " + std::to_string(i) + " id " + std::to_string(id));
+    EXPECT_EQ(p.position[i], position_of(id));
+    EXPECT_EQ(p.velocity[i], velocity_of(id));
+    EXPECT_EQ(p.pressure[i], 10.0 * id);
+    EXPECT_EQ(p.number_density[i], 0.01 * id);
+    EXPECT_EQ(p.kind[i], kind_of(id));
+    EXPECT_EQ(p.material[i], id % 5);
+    EXPECT_EQ(p.on_surface[i], id % 2);
+    EXPECT_EQ(p.scalar_field("damage")[i], damage_of(id));
+    EXPECT_EQ(p.vector_field("stress")[i], stress_of(id));
+  }
+  for (const auto& [name, f] : p.scalar_fields()) EXPECT_EQ(f.size(), p.size()) << name;
+  for (const auto& [name, f] : p.vector_fields()) EXPECT_EQ(f.size(), p.size()) << name;
+}
+
+std::vector<Index> shuffled(std::size_t n, unsigned seed) {
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+  return order;
+}
+
+TEST(ParticlesPermute, FieldsFollowTheirIds) {
+  Particles p = make_particles();
+  expect_consistent(p);
+  const std::vector<std::int64_t> ids_before = p.id;
+  const std::vector<Index> order = shuffled(p.size(), 7);
+  p.permute(order);
+  // New index k holds old particle order[k].
+  for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(p.id[k], ids_before[order[k]]);
+  expect_consistent(p);
+}
+
+TEST(ParticlesPermute, RepeatedPermutationsAndTheInverse) {
+  Particles p = make_particles();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    p.permute(shuffled(p.size(), seed));  // reuses the scratch buffers
+    expect_consistent(p);
+  }
+  // Sorting by id (the inverse of everything so far) gives back index == id.
+  std::vector<Index> by_id(p.size());
+  std::iota(by_id.begin(), by_id.end(), 0);
+  std::sort(by_id.begin(), by_id.end(), [&p](Index a, Index b) { return p.id[a] < p.id[b]; });
+  p.permute(by_id);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p.id[i], static_cast<std::int64_t>(i));
+  expect_consistent(p);
+}
+
+TEST(ParticlesPermute, AddAfterPermuteGivesAFreshIdAndSizedFields) {
+  Particles p = make_particles();
+  p.permute(shuffled(p.size(), 3));
+  const Index i = p.add(Vec3::Zero(), ParticleKind::Fluid, 0);
+  EXPECT_EQ(p.id[i], kCount);  // ids are never reused
+  EXPECT_EQ(p.scalar_field("damage").size(), p.size());
+  EXPECT_EQ(p.vector_field("stress").size(), p.size());
+}
+
+TEST(ParticlesPermute, WrongSizeIsRejected) {
+  Particles p = make_particles();
+  EXPECT_THROW(p.permute(std::vector<Index>(3, 0)), std::invalid_argument);
+  expect_consistent(p);  // nothing moved
+}
+
+TEST(ParticlesPermute, UnknownFieldIsAnError) {
+  Particles p = make_particles();
+  EXPECT_THROW(p.scalar_field("nope"), std::out_of_range);
+  EXPECT_THROW(p.vector_field("nope"), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace mps

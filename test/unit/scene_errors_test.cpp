@@ -1,0 +1,187 @@
+// Bad scene input gives one SceneError whose message is a single line that starts with
+// "file:line: dotted.key:" and says what is wrong (DESIGN.md section 7). Each case below changes
+// one line of a valid scene, so the expected line number is known exactly.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/scene.hpp"
+#include "mps_sim/scene/scene_error.hpp"
+
+namespace mps {
+namespace {
+
+const std::vector<std::string> kValid = {
+    /*  1 */ "name: bad",
+    /*  2 */ "dimension: 2",
+    /*  3 */ "spacing: 0.05",
+    /*  4 */ "time_step: {mode: fixed, dt: 0.001}",
+    /*  5 */ "materials:",
+    /*  6 */ "  water: {behaviour: fluid, density: 1000.0}",
+    /*  7 */ "  tank: {behaviour: fixed_wall}",
+    /*  8 */ "bodies:",
+    /*  9 */ "  - {name: water, material: water, shape: box, min: [0.0, 0.0], max: [0.3, 0.2]}",
+    /* 10 */ "  - {name: tank, material: tank, shape: box, min: [0.0, 0.0], max: [0.3, 0.4],",
+    /* 11 */ "     fill: hollow, open: [+y]}",
+    /* 12 */ "effects:",
+    /* 13 */ "  - {type: gravity, g: [0.0, -9.81]}",
+};
+
+// The valid scene with line `line` (1-based) replaced by `text` (which may hold several lines).
+std::string with_line(int line, const std::string& text) {
+  std::string out;
+  for (std::size_t k = 0; k < kValid.size(); ++k) {
+    out += (static_cast<int>(k) + 1 == line ? text : kValid[k]) + "\n";
+  }
+  return out;
+}
+
+// The message of the SceneError that loading `yaml` as "bad.yaml" throws ("" and a failure if
+// it throws nothing or something else).
+std::string error_of(const std::string& yaml) {
+  try {
+    load_scene_text(yaml, "bad.yaml", EffectRegistry::builtin());
+  } catch (const SceneError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a SceneError: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "the scene loaded without error";
+  return "";
+}
+
+// where: "bad.yaml:LINE: key" (the message must start with it); what: part of the explanation.
+void expect_error(const std::string& yaml, const std::string& where, const std::string& what) {
+  const std::string msg = error_of(yaml);
+  SCOPED_TRACE("message: " + msg);
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line";
+  EXPECT_EQ(msg.rfind(where + ":", 0), 0u) << "expected to start with '" << where << ":'";
+  EXPECT_NE(msg.find(what), std::string::npos) << "expected to contain '" << what << "'";
+}
+
+TEST(SceneErrors, ValidSceneLoads) {
+  const Scene s = load_scene_text(with_line(0, ""), "good.yaml", EffectRegistry::builtin());
+  EXPECT_GT(s.world->count(ParticleKind::Fluid), 0u);
+}
+
+TEST(SceneErrors, UnknownTopLevelKey) {
+  // A material property put at the top level: the message names the key and its own line (3).
+  expect_error(with_line(2, "dimension: 2\nviscosity: 1.0e-6"), "bad.yaml:3: viscosity",
+               "unknown key");
+}
+
+TEST(SceneErrors, UnknownNestedKey) {
+  expect_error(with_line(6, "  water: {behaviour: fluid, density: 1000.0, viscosty: 1.0e-6}"),
+               "bad.yaml:6: materials.water.viscosty", "unknown key");
+  expect_error(with_line(4, "time_step: {mode: fixed, dtt: 0.001}"), "bad.yaml:4: time_step.dtt",
+               "unknown key");
+}
+
+TEST(SceneErrors, NegativeDensity) {
+  expect_error(with_line(6, "  water: {behaviour: fluid, density: -1000.0}"),
+               "bad.yaml:6: materials.water.density", "must be > 0");
+}
+
+TEST(SceneErrors, ZeroSpacing) {
+  expect_error(with_line(3, "spacing: 0"), "bad.yaml:3: spacing", "must be > 0");
+  expect_error(with_line(3, "spacing: -0.01"), "bad.yaml:3: spacing", "must be > 0");
+}
+
+TEST(SceneErrors, UnknownEffect) {
+  expect_error(with_line(13, "  - {type: gravityy, g: [0.0, -9.81]}"),
+               "bad.yaml:13: effects[0].type", "unknown effect 'gravityy'");
+}
+
+TEST(SceneErrors, EffectMissingItsParameters) {
+  expect_error(with_line(13, "  - {type: gravity}"), "bad.yaml:13: effects[0].g",
+               "missing required key");
+}
+
+TEST(SceneErrors, EffectWithUnknownParameter) {
+  expect_error(with_line(13, "  - {type: viscosity, nu: 1.0e-6}"), "bad.yaml:13: effects[0].nu",
+               "unknown key");
+}
+
+// Caps this process's address space while alive, so that a loader that allocated the scene
+// instead of refusing it would get std::bad_alloc (a failed test) instead of exhausting memory.
+class AddressSpaceCap {
+ public:
+  explicit AddressSpaceCap(double extra_bytes) {
+    ok_ = getrlimit(RLIMIT_AS, &old_) == 0;
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    if (!ok_ || pages <= 0) return;
+    const double used = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE));
+    rlimit cap = old_;
+    const double want = used + extra_bytes;
+    if (old_.rlim_max == RLIM_INFINITY || want < static_cast<double>(old_.rlim_max)) {
+      cap.rlim_cur = static_cast<rlim_t>(want);
+      ok_ = setrlimit(RLIMIT_AS, &cap) == 0;
+    }
+  }
+  ~AddressSpaceCap() {
+    if (ok_) setrlimit(RLIMIT_AS, &old_);
+  }
+
+ private:
+  rlimit old_{};
+  bool ok_ = false;
+};
+
+TEST(SceneErrors, SceneTooLargeForMemory) {
+  // 0.3 m x 0.4 m at 1 micron: ~1e11 particles, ~1e14 bytes: refused from the estimate, before
+  // any particle is made. The cap gives the loader 2 GiB more address space than it has now.
+  const AddressSpaceCap cap(2.0 * (1ULL << 30));
+  expect_error(with_line(3, "spacing: 1.0e-6"), "bad.yaml:3: spacing", "scene too large");
+}
+
+TEST(SceneErrors, SceneLargerThanItsMemoryLimit) {
+  // A small scene (~250 particles, ~0.3 MB) with a 10 kB limit: refused whatever this machine has.
+  expect_error(with_line(13, kValid[12] + "\nlimits: {max_memory_gb: 1.0e-5}"),
+               "bad.yaml:3: spacing", "limits.max_memory_gb");
+}
+
+TEST(SceneErrors, UnknownMaterialInBody) {
+  expect_error(
+      with_line(9,
+                "  - {name: water, material: blood, shape: box, min: [0.0, 0.0], max: [0.3, 0.2]}"),
+      "bad.yaml:9: bodies[0].material", "unknown material 'blood'");
+}
+
+TEST(SceneErrors, WrongVectorLength) {
+  expect_error(with_line(9,
+                         "  - {name: water, material: water, shape: box, min: [0.0, 0.0, 0.0], "
+                         "max: [0.3, 0.2]}"),
+               "bad.yaml:9: bodies[0].min", "expected a list of 2 numbers");
+  expect_error(with_line(13, "  - {type: gravity, g: [0.0, 0.0, -9.81]}"),
+               "bad.yaml:13: effects[0].g", "expected a list of 2 numbers");
+}
+
+TEST(SceneErrors, YamlSyntaxError) {
+  // An unclosed flow sequence; there is no key to name, but the file and the line are given.
+  const std::string msg = error_of(with_line(
+      9, "  - {name: water, material: water, shape: box, min: [0.0, 0.0, max: [0.3, 0.2]}"));
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  EXPECT_EQ(msg.rfind("bad.yaml:9: YAML syntax error", 0), 0u) << msg;
+}
+
+TEST(SceneErrors, MissingFile) {
+  const std::string path = "/nonexistent/dir/scene.yaml";
+  try {
+    load_scene(path, EffectRegistry::builtin());
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+    EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace mps
