@@ -40,6 +40,7 @@ add_library(mps_core
   src/sim/events.cpp
   src/sim/stepper.cpp
   src/sim/probes.cpp
+  src/sim/tool_set.cpp
   src/sim/simulation_run.cpp
   src/io/vtu_writer.cpp
   src/io/csv_writer.cpp

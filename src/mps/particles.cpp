@@ -42,6 +42,18 @@ std::vector<Vec3>& Particles::vector_field(const std::string& name) {
   return it->second;
 }
 
+const std::vector<double>& Particles::scalar_field(const std::string& name) const {
+  return const_cast<Particles*>(this)->scalar_field(name);
+}
+
+const std::vector<Vec3>& Particles::vector_field(const std::string& name) const {
+  return const_cast<Particles*>(this)->vector_field(name);
+}
+
+bool Particles::has_field(const std::string& name) const {
+  return scalars_.count(name) > 0 || vectors_.count(name) > 0;
+}
+
 namespace {
 template <typename T>
 void apply_order(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {

@@ -189,8 +189,11 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
       m.behaviour = Behaviour::Fluid;
     } else if (b == "fixed_wall") {
       m.behaviour = Behaviour::FixedWall;
+    } else if (b == "kinematic_tool") {
+      m.behaviour = Behaviour::KinematicTool;
     } else {
-      p.fail("behaviour", "unknown behaviour '" + b + "' (expected fluid or fixed_wall)");
+      p.fail("behaviour",
+             "unknown behaviour '" + b + "' (expected fluid, fixed_wall or kinematic_tool)");
     }
     m.density = m.behaviour == Behaviour::Fluid ? p.positive("density") : p.positive("density", 1000.0);
     m.viscosity = p.number("viscosity", 0.0);
@@ -232,6 +235,31 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
   return open;
 }
 
+// The shape keys shared by bodies and tools: box (min, max, open), disc/sphere (center, radius),
+// cylinder/tube (base, axis, radius, length, open_ends). tube is set for a tube.
+std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube) {
+  const std::string shape = p.text("shape");
+  if (shape == "box") {
+    const Vec3 lo = p.vector("min", d), hi = p.vector("max", d);
+    for (int a = 0; a < d; ++a) {
+      if (!(hi[a] > lo[a])) p.fail("max", "must be larger than min on every axis");
+    }
+    return std::make_unique<BoxShape>(lo, hi, d, read_open_faces(p, d));
+  }
+  if (shape == "sphere" || shape == "disc") {
+    return std::make_unique<SphereShape>(p.vector("center", d), p.positive("radius"), d);
+  }
+  if (shape == "cylinder" || shape == "tube") {
+    if (d != 3) p.fail("shape", "a cylinder needs dimension 3 (use box or disc in 2D)");
+    const Vec3 axis = p.vector("axis", d);
+    if (axis.norm() <= 0.0) p.fail("axis", "must be non-zero");
+    tube = shape == "tube";
+    return std::make_unique<CylinderShape>(p.vector("base", d), axis, p.positive("radius"),
+                                           p.positive("length"), p.flag("open_ends", false));
+  }
+  p.fail("shape", "unknown shape '" + shape + "' (expected box, disc, sphere, cylinder or tube)");
+}
+
 BodySpec read_body(const ParamReader& p, const World& w) {
   p.expect_keys({"name", "material", "shape", "min", "max", "center", "radius", "base", "axis",
                  "length", "fill", "thickness", "layers", "dummy_layers", "open", "open_ends",
@@ -242,25 +270,12 @@ BodySpec read_body(const ParamReader& p, const World& w) {
   b.material = w.material_index(mat);
   if (b.material < 0) p.fail("material", "unknown material '" + mat + "'");
   b.wall = w.materials[b.material].behaviour == Behaviour::FixedWall;
-  const std::string shape = p.text("shape");
-  if (shape == "box") {
-    const Vec3 lo = p.vector("min", d), hi = p.vector("max", d);
-    for (int a = 0; a < d; ++a) {
-      if (!(hi[a] > lo[a])) p.fail("max", "must be larger than min on every axis");
-    }
-    b.shape = std::make_unique<BoxShape>(lo, hi, d, read_open_faces(p, d));
-  } else if (shape == "sphere" || shape == "disc") {
-    b.shape = std::make_unique<SphereShape>(p.vector("center", d), p.positive("radius"), d);
-  } else if (shape == "cylinder" || shape == "tube") {
-    if (d != 3) p.fail("shape", "a cylinder needs dimension 3 (use box or disc in 2D)");
-    const Vec3 axis = p.vector("axis", d);
-    if (axis.norm() <= 0.0) p.fail("axis", "must be non-zero");
-    b.shape = std::make_unique<CylinderShape>(p.vector("base", d), axis, p.positive("radius"),
-                                              p.positive("length"), p.flag("open_ends", false));
-    if (shape == "tube") b.hollow = true;
-  } else {
-    p.fail("shape", "unknown shape '" + shape + "' (expected box, disc, sphere, cylinder or tube)");
+  if (w.materials[b.material].behaviour == Behaviour::KinematicTool) {
+    p.fail("material", "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
   }
+  bool tube = false;
+  b.shape = read_shape(p, d, tube);
+  b.hollow = tube;
   const std::string fill = p.text("fill", b.hollow ? "hollow" : "filled");
   if (fill != "filled" && fill != "hollow") p.fail("fill", "expected filled or hollow");
   b.hollow = fill == "hollow";
@@ -348,6 +363,80 @@ double available_memory_bytes() {
   return 8.0 * (1ULL << 30);
 }
 
+
+// ---- tools ------------------------------------------------------------------------------------
+
+Pose read_pose(const ParamReader& p, int d) {
+  p.expect_keys({"t", "position", "orientation", "angle"});
+  Pose pose;
+  pose.position = p.vector("position", d, Vec3::Zero());
+  if (d == 2) {
+    pose.orientation = Eigen::AngleAxisd(p.number("angle", 0.0), Vec3::UnitZ());
+  } else if (p.has("orientation")) {
+    const YAML::Node q = p.node()["orientation"];
+    if (!q.IsSequence() || q.size() != 4) p.fail("orientation", "expected [x, y, z, w]");
+    pose.orientation = Eigen::Quaterniond(q[3].as<double>(), q[0].as<double>(),
+                                          q[1].as<double>(), q[2].as<double>());
+    if (pose.orientation.norm() < 1e-9) p.fail("orientation", "zero quaternion");
+    pose.orientation.normalize();
+  }
+  return pose;
+}
+
+// A tool: a filled shape in the tool frame; its outer `layers` are wall particles, the core deeper
+// than that is dummy (it only completes the number density). Its pose comes from `pose` and then
+// from `trajectory` (keyframes, interpolated) or, in the ROS node, from tf / PoseStamped.
+void read_tool(const ParamReader& p, World& w) {
+  p.expect_keys({"name", "frame", "material", "shape", "min", "max", "center", "radius", "base",
+                 "axis", "length", "open_ends", "layers", "pose", "trajectory", "max_speed"});
+  const int d = w.dimension();
+  ToolSet::Tool tool;
+  tool.name = p.text("name");
+  if (w.tools.find(tool.name) >= 0) p.fail("name", "tool '" + tool.name + "' is defined twice");
+  tool.frame = p.text("frame", tool.name);
+  const std::string mat = p.text("material");
+  tool.material = w.material_index(mat);
+  if (tool.material < 0) p.fail("material", "unknown material '" + mat + "'");
+  if (w.materials[tool.material].behaviour != Behaviour::KinematicTool) {
+    p.fail("material", "a tool's material must have behaviour kinematic_tool");
+  }
+  tool.max_speed = p.positive("max_speed", tool.max_speed);
+  if (p.has("pose")) tool.pose = read_pose(p.child("pose"), d);
+  bool tube = false;
+  const auto shape = read_shape(p, d, tube);
+  const int layers = p.integer("layers", 2);
+  if (layers < 1) p.fail("layers", "must be >= 1");
+  Vec3 lo, hi;
+  shape->bounds(lo, hi);
+  const double l0 = w.spacing;
+  std::vector<Vec3> points;
+  std::vector<ParticleKind> kinds;
+  const double eps = 1e-9 * l0;
+  const auto k0 = [&](int a) { return static_cast<std::int64_t>(std::floor(lo[a] / l0 - 0.5)) - 1; };
+  const auto k1 = [&](int a) { return static_cast<std::int64_t>(std::ceil(hi[a] / l0 - 0.5)) + 1; };
+  for (std::int64_t k = d == 3 ? k0(2) : 0; k <= (d == 3 ? k1(2) : 0); ++k) {
+    for (std::int64_t j = k0(1); j <= k1(1); ++j) {
+      for (std::int64_t i = k0(0); i <= k1(0); ++i) {
+        const Vec3 x((i + 0.5) * l0, (j + 0.5) * l0, d == 3 ? (k + 0.5) * l0 : 0.0);
+        const double sd = shape->signed_distance(x);
+        if (sd >= -eps || !shape->admits(x)) continue;
+        points.push_back(x);
+        kinds.push_back(sd > -layers * l0 ? ParticleKind::Wall : ParticleKind::Dummy);
+      }
+    }
+  }
+  if (points.empty()) p.fail("shape", "the tool shape holds no particle at this spacing");
+  const int index = w.tools.add_tool(w, tool, points, kinds);
+  double last = -1e300;
+  for (const auto& kp : p.sequence("trajectory")) {
+    const double t = kp.number("t");
+    if (t <= last) kp.fail("t", "keyframe times must increase");
+    last = t;
+    const std::string why = w.tools.add_pose(index, t, read_pose(kp, d));
+    if (!why.empty()) kp.fail("t", why);
+  }
+}
+
 Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry& registry,
                   const std::vector<std::string>& overrides) {
   auto overridden = std::make_shared<std::set<std::string>>();
@@ -355,7 +444,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   const ParamReader r(root, file, "", overridden);
   r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
                  "pressure", "collision", "neighbors", "stability", "materials", "bodies",
-                 "effects", "probes", "output", "limits"});
+                 "effects", "probes", "output", "limits", "tools"});
   Scene scene;
   scene.file = file;
   scene.name = r.text("name", file);
@@ -405,6 +494,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   }
   std::unordered_set<LatticeKey, LatticeHash> taken;
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
+  for (const auto& tp : r.sequence("tools")) read_tool(tp, w);
   if (w.count(ParticleKind::Fluid) == 0) r.fail("bodies", "the scene has no fluid particles");
 
   // Domain: given (needed for periodic axes) or the particles' bounding box.

@@ -157,6 +157,38 @@ class ParticleCount : public Probe {
   Index material_;
 };
 
+class ToolWrench : public Probe {
+ public:
+  ToolWrench(std::string name, int tool, int dimension)
+      : name_(std::move(name)), tool_(tool), d_(dimension) {}
+  std::vector<std::string> columns() const override {
+    std::vector<std::string> c;
+    for (int a = 0; a < d_; ++a) c.push_back(name_ + "_f" + kAxes[a]);
+    if (d_ == 2) {
+      c.push_back(name_ + "_tz");
+    } else {
+      for (int a = 0; a < 3; ++a) c.push_back(name_ + "_t" + kAxes[a]);
+    }
+    return c;
+  }
+  // Force and torque on the tool, in the tool frame (ToolSet::measure_wrenches).
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    const Wrench& wr = w.tools.tool(tool_).wrench;
+    for (int a = 0; a < d_; ++a) out.push_back(wr.force[a]);
+    if (d_ == 2) {
+      out.push_back(wr.torque.z());
+    } else {
+      for (int a = 0; a < 3; ++a) out.push_back(wr.torque[a]);
+    }
+  }
+
+ private:
+  std::string name_;
+  int tool_;
+  int d_;
+};
+
 }  // namespace
 
 std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
@@ -188,10 +220,17 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
     p.expect_keys({"type", "name", "material"});
     return std::make_unique<ParticleCount>(name, material_of(p, w, true));
   }
+  if (type == "tool_wrench") {
+    p.expect_keys({"type", "name", "tool"});
+    const std::string tool = p.text("tool");
+    const int k = w.tools.find(tool);
+    if (k < 0) p.fail("tool", "unknown tool '" + tool + "'");
+    return std::make_unique<ToolWrench>(name, k, d);
+  }
   p.fail("type",
          "unknown probe type '" + type +
              "' (expected max_coordinate, min_coordinate, centroid, pressure_at, kinetic_energy, "
-             "max_density_error or particle_count)");
+             "max_density_error, particle_count or tool_wrench)");
 }
 
 }  // namespace mps

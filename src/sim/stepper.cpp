@@ -60,8 +60,10 @@ StepReport Stepper::step() {
   double dt = limit.dt;
   report.dt_bound = limit.reason;
   last_good_ = world_.particles;
+  last_good_tools_ = world_.tools;
   while (!advance(dt, report)) {
     world_.particles = last_good_;
+    world_.tools = last_good_tools_;
     ++report.rollbacks;
     std::ostringstream msg;
     msg << "step " << world_.step << " at t=" << world_.time << " s rolled back (" << report.dt_bound
@@ -93,8 +95,10 @@ bool Stepper::advance(double dt, StepReport& report) {
   build_neighbors(true);
   t.neighbors += seconds_since(t0);
 
-  // Explicit terms of every listed effect, then the temporary velocity and position.
+  // Tools: velocities that bring them to their poses at t + dt. Then the explicit terms of every
+  // listed effect, and the temporary velocity and position.
   t0 = Clock::now();
+  world_.tools.prepare_step(world_, dt, events_);
   acc_.assign(n, Vec3::Zero());
   {
     const MpsOperators ops(world_, neighbors_);
@@ -125,6 +129,8 @@ bool Stepper::advance(double dt, StepReport& report) {
     for (auto& x : p.position) world_.domain.wrap(x);
   }
   if (!state_is_sane(dt, report)) return false;
+  world_.tools.measure_wrenches(world_, neighbors_, min_pressure_,
+                                settings_.pressure.minimum_pressure_gradient);
   {
     const MpsOperators ops(world_, neighbors_);
     const EffectContext ctx{world_, ops, dt};
@@ -167,8 +173,7 @@ void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc) {
       p.velocity[i] += acc[i] * dt;
       p.position[i] += p.velocity[i] * dt;
     } else {
-      p.velocity[i] = world_.materials[p.material[i]].wall_velocity;
-      p.position[i] += p.velocity[i] * dt;
+      p.position[i] += p.velocity[i] * dt;  // walls slide, tools follow their poses
     }
   }
 }

@@ -8,6 +8,7 @@ const char* behaviour_name(Behaviour b) {
   switch (b) {
     case Behaviour::Fluid: return "fluid";
     case Behaviour::FixedWall: return "fixed_wall";
+    case Behaviour::KinematicTool: return "kinematic_tool";
   }
   return "?";
 }

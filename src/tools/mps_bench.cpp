@@ -19,9 +19,13 @@
 //     of every probe divided by output.probe_every.
 //   * wall = stepping + output; steps/s, particle-steps/s and the real-time factor (simulated s
 //     per wall s) are computed from it. "particles" counts fluid, wall and dummy particles.
-//   * memory: VmRSS / VmHWM of /proc/self/status. Each case runs in its own forked process, so
-//     the peak (VmHWM) belongs to that case alone. B/p load = (RSS after loading - RSS before) /
-//     particles; B/p peak = (HWM after the run - RSS before) / particles.
+//   * memory: VmRSS / VmHWM of /proc/self/status. Each case runs in its own forked process. The
+//     scene is first loaded once at its own spacing (to read l0 and dt, and to pay one-time
+//     library set-up), freed and trimmed (malloc_trim), and VmHWM is reset (clear_refs); then
+//     B/p load = (RSS after loading - RSS before) / particles (particle arrays, lattice) and
+//     B/p peak = (HWM after the timed steps - RSS before) / particles (adds neighbour lists, PPE
+//     matrix and factor, rollback copy, OpenMP stacks). B/p est is mps::estimated_bytes, the
+//     scene loader's memory guard, for comparison.
 //   * threads: --threads N (default: OpenMP's, i.e. OMP_NUM_THREADS or every core). On a shared,
 //     loaded machine oversubscribed OpenMP barriers can cost far more than they gain: compare
 //     with --threads 1. The header prints the load average for that reason.
@@ -34,6 +38,7 @@
 // Benchmark could carry these as user counters, but the result would be one wide line per
 // counter set, and its repetition/fixture machinery would only add noise here. A small table
 // tool is clearer; it also writes a CSV for plots and regression tracking.
+#include <malloc.h>
 #include <omp.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -227,18 +232,29 @@ std::string load_average() {
 CaseResult run_case(const CaseSpec& spec, const Options& o, double target_seconds,
                     const std::string& tmp_dir) {
   CaseResult r;
-  r.rss_before = proc_status_bytes("VmRSS");
   const auto registry = mps::EffectRegistry::builtin();
   std::vector<std::string> overrides = o.overrides;
-  if (spec.spacing > 0) {
-    // Read the scene's own l0 and dt, then scale dt with l0 to keep the Courant number.
+  {
+    // Load the scene once as it is: it reads the scene's own l0 and dt (dt is scaled with l0 to
+    // keep the Courant number), and it pays the one-time costs (library and allocator set-up)
+    // that would otherwise count as the case's memory.
     const mps::Scene base = mps::load_scene(spec.scene, registry, o.overrides);
     const auto& ts = base.stepper->settings().time_step;
-    const double dt = ts.dt * spec.spacing / base.world->spacing;
-    overrides.push_back("spacing=" + fmt(spec.spacing, "%.12g"));
-    overrides.push_back(std::string(ts.adaptive ? "time_step.max_dt=" : "time_step.dt=") +
-                        fmt(dt, "%.12g"));
+    if (spec.spacing > 0) {
+      const double dt = ts.dt * spec.spacing / base.world->spacing;
+      overrides.push_back("spacing=" + fmt(spec.spacing, "%.12g"));
+      overrides.push_back(std::string(ts.adaptive ? "time_step.max_dt=" : "time_step.dt=") +
+                          fmt(dt, "%.12g"));
+    }
   }
+  // Memory baseline: give the freed base scene back to the OS and reset the peak (VmHWM) so it
+  // counts this case only ("5" > clear_refs, Linux >= 4.0; harmless where refused).
+  malloc_trim(0);
+  {
+    std::ofstream clear("/proc/self/clear_refs");
+    if (clear) clear << "5";
+  }
+  r.rss_before = proc_status_bytes("VmRSS");
   mps::Scene scene = mps::load_scene(spec.scene, registry, overrides);
   r.rss_loaded = proc_status_bytes("VmRSS");
   mps::World& world = *scene.world;

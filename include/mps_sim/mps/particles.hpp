@@ -32,6 +32,9 @@ class Particles {
   std::vector<Vec3>& add_vector_field(const std::string& name, const Vec3& initial = Vec3::Zero());
   std::vector<double>& scalar_field(const std::string& name);
   std::vector<Vec3>& vector_field(const std::string& name);
+  const std::vector<double>& scalar_field(const std::string& name) const;
+  const std::vector<Vec3>& vector_field(const std::string& name) const;
+  bool has_field(const std::string& name) const;
   const std::map<std::string, std::vector<double>>& scalar_fields() const { return scalars_; }
   const std::map<std::string, std::vector<Vec3>>& vector_fields() const { return vectors_; }
 

@@ -10,6 +10,7 @@ namespace mps {
 enum class Behaviour {
   Fluid,      // incompressible Newtonian fluid (Eq. 15)
   FixedWall,  // rigid wall with wall + dummy layers; may slide at a prescribed velocity
+  KinematicTool,  // rigid tool moved by poses (scene trajectory or ROS); see ToolSet
 };
 
 struct Material {

@@ -90,6 +90,7 @@ class Stepper {
   PpeSystem ppe_;
   std::vector<Vec3> acc_;
   std::vector<double> min_pressure_;
+  ToolSet last_good_tools_;
   Particles last_good_;  // state before the step, for rollback (effect fields included)
   EventLog events_;
   PhaseTimes total_;

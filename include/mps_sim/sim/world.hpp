@@ -8,6 +8,7 @@
 #include "mps_sim/mps/particles.hpp"
 #include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/sim/material.hpp"
+#include "mps_sim/sim/tool_set.hpp"
 
 namespace mps {
 
@@ -18,6 +19,7 @@ struct World {
   ReferenceDensity reference;
   std::vector<Material> materials;
   Particles particles;
+  ToolSet tools;  // kinematic tools and their wrenches (empty if the scene has none)
   double time = 0.0;
   std::int64_t step = 0;
 
