@@ -1,0 +1,20 @@
+# State of the simulation, published at ~status_rate.
+std_msgs/Header header
+string scene
+string mode                       # realtime | lockstep
+bool paused
+float64 sim_time                  # s since the simulation started
+float64 real_time_factor          # simulated s per wall s, over the last status period
+float64 lag                       # s the simulation is behind ROS time (realtime mode)
+float64 dt                        # last time step (s)
+string dt_bound                   # which limit set it: fixed, max_dt, courant, viscous, rollback
+uint32 substeps                   # steps taken since the last status
+uint32 solver_iterations          # pressure solver iterations of the last step
+float64 solver_residual
+float64 max_density_error         # max |n* - n0| / n0 of the last step
+uint32 fluid_particles
+uint32 wall_particles
+uint32 tool_particles
+uint32 rollbacks                  # total steps rolled back (halved dt)
+uint64 events                     # total engine events so far
+string last_warning               # the latest warning (bad pose, unknown frame, clamped tool...)
