@@ -8,16 +8,22 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+set(ROS_COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs std_srvs tf2_ros diagnostic_updater
+  nodelet)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
+add_message_files(FILES BleedingEvent.msg SimStatus.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES mps_core
+  LIBRARIES mps_core mps_ros
+  CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
 )
 
 # ---- the ROS-free core engine -------------------------------------------------------------------
@@ -41,6 +47,7 @@ add_library(mps_core
   src/sim/stepper.cpp
   src/sim/probes.cpp
   src/sim/tool_set.cpp
+  src/sim/session.cpp
   src/sim/simulation_run.cpp
   src/io/vtu_writer.cpp
   src/io/csv_writer.cpp
@@ -48,6 +55,18 @@ add_library(mps_core
 target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})
 target_compile_options(mps_core PRIVATE -Wall -Wextra)
+
+# ---- the ROS layer: a thin wrapper around the core --------------------------------------------------
+add_library(mps_ros src/ros/conversions.cpp src/ros/sim_node.cpp)
+target_include_directories(mps_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(mps_ros PUBLIC mps_core ${catkin_LIBRARIES})
+add_dependencies(mps_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(mps_ros PRIVATE -Wall -Wextra)
+
+add_executable(mps_sim_node src/nodes/mps_sim_node.cpp)
+target_link_libraries(mps_sim_node mps_ros)
+add_library(mps_sim_nodelet src/nodes/sim_nodelet.cpp)
+target_link_libraries(mps_sim_nodelet mps_ros)
 
 # ---- tools ------------------------------------------------------------------------------------------
 add_executable(mps_run src/tools/mps_run.cpp)
@@ -60,12 +79,13 @@ target_link_libraries(mps_bench mps_core)
 add_executable(mps_accuracy src/tools/mps_accuracy.cpp)
 target_link_libraries(mps_accuracy mps_core)
 
-install(TARGETS mps_core mps_run mps_bench mps_accuracy
+install(TARGETS mps_core mps_ros mps_sim_node mps_sim_nodelet mps_run mps_bench mps_accuracy
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/mps_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---- tests ------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

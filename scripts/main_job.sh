@@ -7,6 +7,9 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh mps_run
 export PATH="/usr/bin:$PATH"
+# OpenMP threads sleep instead of spinning when they wait: on a loaded 2-core machine spinning
+# makes 2 threads 10-100x slower than 1 (measured by mps_bench).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 OUT=out/dam_break_2d
 ./build/devel/lib/mps_sim/mps_run config/scenes/dam_break_2d.yaml --out "$OUT" "$@"
 /usr/bin/python3 scripts/plot_probes.py "$OUT"

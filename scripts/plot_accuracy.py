@@ -2,6 +2,7 @@
 """Plots the table of mps_accuracy: error against wall time per simulated second.
 
     /usr/bin/python3 scripts/plot_accuracy.py [out/accuracy/accuracy.csv] [-o accuracy.png]
+                                              [--cost wall|cpu]
 
 One panel per problem, log axes, points coloured by dial (spacing, dt, solver, tolerance) and
 labelled with the dial value. The Pareto front (the lowest error reachable for a given cost) is
@@ -37,12 +38,12 @@ def number(text):
     return x
 
 
-def read_rows(path):
+def read_rows(path, cost_column):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     for r in rows:
         r["error"] = number(r.get("error"))
-        r["cost"] = number(r.get("wall_time_per_sim_second"))
+        r["cost"] = number(r.get(cost_column))
     return rows
 
 
@@ -90,10 +91,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv", nargs="?", default="out/accuracy/accuracy.csv")
     ap.add_argument("-o", "--output", help="PNG to write (default: accuracy.png next to the CSV)")
+    ap.add_argument("--cost", choices=("wall", "cpu"), default="wall",
+                    help="x axis: wall_time_per_sim_second (default) or cpu_time_per_sim_second "
+                         "(steadier on a shared machine)")
     args = ap.parse_args()
+    cost_column = f"{args.cost}_time_per_sim_second"
     if not os.path.exists(args.csv):
         sys.exit(f"plot_accuracy: {args.csv} not found (run mps_accuracy first)")
-    rows = read_rows(args.csv)
+    rows = read_rows(args.csv, cost_column)
     problems = list(dict.fromkeys(r["problem"] for r in rows))
     if not problems:
         sys.exit(f"plot_accuracy: {args.csv} has no rows")
@@ -140,7 +145,7 @@ def main():
                     label="Pareto front", zorder=2)
         pending.append((ax, labels))
         ax.grid(True, which="both", alpha=0.3)
-        ax.set_xlabel("wall time per simulated second [s]")
+        ax.set_xlabel(f"{args.cost} time per simulated second [s]")
         ref = prow[0].get("error_reference", "") if prow else ""
         unit = "relative error [-]" if "relative" in ref else "error [m]" if "in m" in ref else "error"
         ax.set_ylabel(unit)

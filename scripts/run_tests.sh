@@ -6,5 +6,8 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh all tests
 export PATH="/usr/bin:$PATH"
+# OpenMP threads sleep instead of spinning when they wait: on a loaded 2-core machine spinning
+# makes 2 threads 10-100x slower than 1 (measured by mps_bench).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 cd build
 ctest --output-on-failure -j1 "$@"

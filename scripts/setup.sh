@@ -9,6 +9,11 @@ PACKAGES=(
   libyaml-cpp-dev                         # scene files
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   python3-matplotlib python3-numpy        # plots (run with /usr/bin/python3)
+  # Debian's own ROS 1: the node, its messages, tf2, diagnostics, nodelet, bags and rostest
+  ros-base-dev ros-message-generation ros-std-msgs libstd-srvs-dev python3-std-srvs
+  ros-sensor-msgs ros-geometry-msgs python3-geometry-msgs python3-sensor-msgs
+  libtf2-ros-dev libtf2-eigen-dev libdiagnostic-updater-dev libnodeletlib-dev pluginlib-dev
+  librosbag-dev python3-rosbag librostest-dev python3-rostest rosbash
 )
 
 missing=()

@@ -558,13 +558,14 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 }  // namespace
 
 double estimated_bytes(std::size_t particles, int dimension, double largest_radius) {
-  // Neighbours within the search radius, each stored as an index, plus about one PPE entry
-  // (value + index) per Laplacian neighbour, plus ~300 bytes of per-particle arrays, doubled for
-  // the rollback copy of the state.
+  // Neighbours within the search radius (an index each, plus scratch), about one PPE entry
+  // (value + index) per neighbour, and the per-particle arrays twice (state + rollback copy).
+  // Calibrated on mps_bench's measured peaks (2D ~1.5-2.0 kB, 3D ~3.0-3.5 kB per particle), kept
+  // on the high side so the refusal errs towards safety.
   const double kPi = 3.14159265358979;
   const double neigh = dimension == 2 ? kPi * largest_radius * largest_radius
                                       : 4.0 / 3.0 * kPi * std::pow(largest_radius, 3);
-  return static_cast<double>(particles) * (neigh * (4.0 + 12.0) + 2.0 * 300.0);
+  return static_cast<double>(particles) * (neigh * 24.0 + 1000.0);
 }
 
 Scene load_scene(const std::string& path, const EffectRegistry& registry,

@@ -54,9 +54,10 @@ TimeStepLimit Stepper::next_time_step() const {
   return limit;
 }
 
-StepReport Stepper::step() {
+StepReport Stepper::step(double max_dt) {
   StepReport report;
-  const TimeStepLimit limit = next_time_step();
+  TimeStepLimit limit = next_time_step();
+  if (max_dt < limit.dt) limit = {max_dt, "sync"};
   double dt = limit.dt;
   report.dt_bound = limit.reason;
   last_good_ = world_.particles;

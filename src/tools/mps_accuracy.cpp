@@ -444,7 +444,9 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const std::exception& e) {
-    std::cerr << "mps_accuracy: " << e.what() << "\n";
+    const std::string what = e.what();  // std::stoi throws with just its name
+    std::cerr << "mps_accuracy: " << (what.rfind("sto", 0) == 0 ? "bad number in the arguments" : what)
+              << "\n";
     usage();
     return 2;
   }

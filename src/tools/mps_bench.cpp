@@ -105,8 +105,15 @@ std::vector<double> parse_list(const std::string& s) {
   while (std::getline(in, item, ',')) {
     if (item.empty()) continue;
     std::size_t used = 0;
-    const double x = std::stod(item, &used);
-    if (used != item.size() || !(x > 0)) throw std::invalid_argument("bad size '" + item + "'");
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(x > 0)) {
+      throw std::invalid_argument("--sizes: bad spacing '" + item + "' (expected e.g. 0.025,0.0125)");
+    }
     v.push_back(x);
   }
   return v;
@@ -153,6 +160,11 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         throw std::invalid_argument("unknown option " + s);
       }
     }
+  } catch (const std::invalid_argument& e) {
+    // std::stoi & co. throw with just the function's name: say which argument was bad.
+    const std::string what = e.what();
+    error = what.rfind("sto", 0) == 0 ? "bad number in the arguments" : what;
+    return false;
   } catch (const std::exception& e) {
     error = e.what();
     return false;
@@ -514,6 +526,19 @@ int main(int argc, char** argv) {
                           : ("~" + fmt(target, "%.3g") + " s timed").c_str(),
               std::max(1, o.warmup), load_average().c_str(),
               static_cast<unsigned>(sysconf(_SC_NPROCESSORS_ONLN)));
+  {
+    // libgomp's default barrier spins; with more runnable threads than cores (a shared
+    // machine) a spinning thread burns the time slice of the one it waits for, and small scenes
+    // slow down tens of times. Say so, since it decides what the numbers mean.
+    std::ifstream in("/proc/loadavg");
+    double load = 0.0;
+    in >> load;
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    if (threads > 1 && !policy && load > 0.5 * double(sysconf(_SC_NPROCESSORS_ONLN))) {
+      std::printf("note: the machine is busy and OMP_WAIT_POLICY is unset: spinning OpenMP "
+                  "barriers may dominate; compare with OMP_WAIT_POLICY=passive or --threads 1\n");
+    }
+  }
   std::fflush(stdout);
   const auto t_all = Clock::now();
   std::vector<CaseResult> results;

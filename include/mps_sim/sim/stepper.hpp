@@ -5,6 +5,7 @@
 //   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r.
 // A step that produces NaN/Inf or an exploding velocity is rolled back and retried with half the
 // time step; the rollback is reported as an event.
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -57,9 +58,9 @@ class Stepper {
  public:
   Stepper(World& world, Pipeline pipeline, StepperSettings settings);
 
-  // Advances the world by one step. Throws SimulationFailure (state restored) if even the
-  // smallest step fails.
-  StepReport step();
+  // Advances the world by one step of at most max_dt (to land on a sync time). Throws
+  // SimulationFailure (state restored) if even the smallest step fails.
+  StepReport step(double max_dt = std::numeric_limits<double>::infinity());
 
   const Pipeline& pipeline() const { return pipeline_; }
   const StepperSettings& settings() const { return settings_; }

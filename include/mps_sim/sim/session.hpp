@@ -1,0 +1,43 @@
+#pragma once
+// A running simulation that an outside clock drives (the ROS node): it advances the scene to a
+// requested time in bounded batches of steps, remembers a failure instead of throwing, and can be
+// reset by reloading the scene. ROS-free, so the node's time keeping is tested without a roscore.
+#include <string>
+#include <vector>
+
+#include "mps_sim/scene/scene.hpp"
+
+namespace mps {
+
+struct AdvanceResult {
+  int steps = 0;
+  bool reached = false;   // world.time is at the target
+  StepReport last;        // the last step's report (if steps > 0)
+  int rollbacks = 0;
+};
+
+class Session {
+ public:
+  Session(std::string scene_file, std::vector<std::string> overrides);
+
+  // Steps until world.time reaches target (the last step is shortened to land on it), taking at
+  // most max_steps. Does nothing once failed.
+  AdvanceResult advance_to(double target, int max_steps);
+  void reset();  // reloads the scene file
+
+  Scene& scene() { return scene_; }
+  const Scene& scene() const { return scene_; }
+  World& world() { return *scene_.world; }
+  const World& world() const { return *scene_.world; }
+  Stepper& stepper() { return *scene_.stepper; }
+  const std::string& failure() const { return failure_; }  // empty while healthy
+
+ private:
+  std::string file_;
+  std::vector<std::string> overrides_;
+  EffectRegistry registry_;
+  Scene scene_;
+  std::string failure_;
+};
+
+}  // namespace mps

@@ -1,0 +1,115 @@
+#include "mps_sim/ros/conversions.hpp"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+
+namespace mps_sim {
+
+std::string to_pose(const geometry_msgs::Pose& msg, mps::Pose& out) {
+  const auto& p = msg.position;
+  const auto& q = msg.orientation;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+    return "non-finite position";
+  }
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+    return "non-finite orientation";
+  }
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (n < 1e-9) return "zero quaternion";
+  out.position = mps::Vec3(p.x, p.y, p.z);
+  out.orientation = Eigen::Quaterniond(q.w / n, q.x / n, q.y / n, q.z / n);
+  return "";
+}
+
+geometry_msgs::Pose to_msg(const mps::Pose& pose) {
+  geometry_msgs::Pose m;
+  m.position.x = pose.position.x();
+  m.position.y = pose.position.y();
+  m.position.z = pose.position.z();
+  m.orientation.x = pose.orientation.x();
+  m.orientation.y = pose.orientation.y();
+  m.orientation.z = pose.orientation.z();
+  m.orientation.w = pose.orientation.w();
+  return m;
+}
+
+geometry_msgs::Wrench to_msg(const mps::Wrench& w) {
+  geometry_msgs::Wrench m;
+  m.force.x = w.force.x();
+  m.force.y = w.force.y();
+  m.force.z = w.force.z();
+  m.torque.x = w.torque.x();
+  m.torque.y = w.torque.y();
+  m.torque.z = w.torque.z();
+  return m;
+}
+
+namespace {
+
+bool belongs(const mps::World& world, std::size_t i, CloudKind kind, const std::vector<double>* tool) {
+  const bool is_tool = tool && (*tool)[i] >= 0.0;
+  switch (kind) {
+    case CloudKind::Fluid: return mps::moves_freely(world.particles.kind[i]);
+    case CloudKind::Solid:
+      return world.particles.kind[i] == mps::ParticleKind::Wall && !is_tool;
+    case CloudKind::Tools: return is_tool && world.particles.kind[i] != mps::ParticleKind::Dummy;
+  }
+  return false;
+}
+
+}  // namespace
+
+void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud2& cloud) {
+  const auto& p = world.particles;
+  const std::vector<double>* tool =
+      p.has_field(mps::ToolSet::kToolIndex) ? &p.scalar_field(mps::ToolSet::kToolIndex) : nullptr;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += belongs(world, i, kind, tool) ? 1 : 0;
+
+  sensor_msgs::PointCloud2Modifier mod(cloud);
+  using sensor_msgs::PointField;
+  if (kind == CloudKind::Fluid) {
+    mod.setPointCloud2Fields(10, "x", 1, PointField::FLOAT32, "y", 1, PointField::FLOAT32, "z", 1,
+                             PointField::FLOAT32, "vx", 1, PointField::FLOAT32, "vy", 1,
+                             PointField::FLOAT32, "vz", 1, PointField::FLOAT32, "pressure", 1,
+                             PointField::FLOAT32, "number_density", 1, PointField::FLOAT32,
+                             "material", 1, PointField::FLOAT32, "speed", 1, PointField::FLOAT32);
+  } else {
+    mod.setPointCloud2Fields(5, "x", 1, PointField::FLOAT32, "y", 1, PointField::FLOAT32, "z", 1,
+                             PointField::FLOAT32, "pressure", 1, PointField::FLOAT32, "index", 1,
+                             PointField::FLOAT32);
+  }
+  mod.resize(n);
+  cloud.height = 1;
+  cloud.width = static_cast<uint32_t>(n);
+  cloud.is_dense = true;
+  sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
+  sensor_msgs::PointCloud2Iterator<float> pr(cloud, "pressure");
+  if (kind == CloudKind::Fluid) {
+    sensor_msgs::PointCloud2Iterator<float> vx(cloud, "vx"), vy(cloud, "vy"), vz(cloud, "vz");
+    sensor_msgs::PointCloud2Iterator<float> nd(cloud, "number_density"), mat(cloud, "material"),
+        sp(cloud, "speed");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!belongs(world, i, kind, tool)) continue;
+      *x = p.position[i].x(); *y = p.position[i].y(); *z = p.position[i].z();
+      *vx = p.velocity[i].x(); *vy = p.velocity[i].y(); *vz = p.velocity[i].z();
+      *pr = p.pressure[i];
+      *nd = p.number_density[i];
+      *mat = p.material[i];
+      *sp = p.velocity[i].norm();
+      ++x; ++y; ++z; ++vx; ++vy; ++vz; ++pr; ++nd; ++mat; ++sp;
+    }
+  } else {
+    sensor_msgs::PointCloud2Iterator<float> idx(cloud, "index");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!belongs(world, i, kind, tool)) continue;
+      *x = p.position[i].x(); *y = p.position[i].y(); *z = p.position[i].z();
+      *pr = p.pressure[i];
+      *idx = kind == CloudKind::Tools ? (*tool)[i] : p.material[i];
+      ++x; ++y; ++z; ++pr; ++idx;
+    }
+  }
+}
+
+}  // namespace mps_sim

@@ -1,0 +1,351 @@
+#include "mps_sim/ros/sim_node.hpp"
+
+#include <geometry_msgs/WrenchStamped.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <stdexcept>
+
+#include "mps_sim/BleedingEvent.h"
+#include "mps_sim/SimStatus.h"
+#include "mps_sim/ros/conversions.hpp"
+
+namespace mps_sim {
+
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), pnh_(private_nh), diagnostics_(nh, private_nh) {
+  read_parameters();
+  start_session();
+  fluid_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/fluid", 1);
+  solid_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/solid", 1);
+  tool_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/tools", 1);
+  status_pub_ = nh_.advertise<mps_sim::SimStatus>("status", 10);
+  // Latched with a deep queue: a late subscriber still gets the latest event, none is dropped.
+  bleeding_pub_ = nh_.advertise<mps_sim::BleedingEvent>("bleeding", 1000, true);
+  reset_srv_ = pnh_.advertiseService("reset", &SimNode::on_reset, this);
+  pause_srv_ = pnh_.advertiseService("pause", &SimNode::on_pause, this);
+  if (pose_source_ == "tf") {
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+  }
+  diagnostics_.setHardwareID("mps_sim");
+  diagnostics_.add("simulation", this, &SimNode::diagnose);
+  step_timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &SimNode::on_step_timer, this);
+  status_timer_ =
+      nh_.createWallTimer(ros::WallDuration(1.0 / status_rate_), &SimNode::on_status_timer, this);
+  wall_at_status_ = ros::WallTime::now();
+  ROS_INFO_STREAM("mps_sim: scene " << session_->scene().name << " (" << scene_file_ << "), "
+                                    << session_->world().particles.size() << " particles, "
+                                    << tools_.size() << " tools, mode " << mode_ << ", poses from "
+                                    << pose_source_);
+}
+
+void SimNode::read_parameters() {
+  if (!pnh_.getParam("scene", scene_file_) || scene_file_.empty()) {
+    throw std::runtime_error("parameter " + pnh_.resolveName("scene") +
+                             " (the scene YAML file) is not set");
+  }
+  pnh_.param("overrides", overrides_, {});
+  pnh_.param<std::string>("mode", mode_, "realtime");
+  pnh_.param<std::string>("pose_source", pose_source_, "topic");
+  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param("rate", rate_, 100.0);
+  pnh_.param("cloud_rate", cloud_rate_, 20.0);
+  pnh_.param("status_rate", status_rate_, 10.0);
+  pnh_.param("max_substeps", max_substeps_, 200);
+  if (mode_ != "realtime" && mode_ != "lockstep") {
+    throw std::runtime_error("parameter " + pnh_.resolveName("mode") + ": '" + mode_ +
+                             "' is not realtime or lockstep");
+  }
+  if (pose_source_ != "topic" && pose_source_ != "tf") {
+    throw std::runtime_error("parameter " + pnh_.resolveName("pose_source") + ": '" +
+                             pose_source_ + "' is not topic or tf");
+  }
+  for (const auto& [name, value] : {std::pair<const char*, double>{"rate", rate_},
+                                    {"cloud_rate", cloud_rate_}, {"status_rate", status_rate_}}) {
+    if (!(value > 0.0)) {
+      throw std::runtime_error("parameter " + pnh_.resolveName(name) + " must be > 0");
+    }
+  }
+  if (max_substeps_ < 1) {
+    throw std::runtime_error("parameter " + pnh_.resolveName("max_substeps") + " must be >= 1");
+  }
+}
+
+void SimNode::start_session() {
+  session_ = std::make_unique<mps::Session>(scene_file_, overrides_);  // SceneError names the file
+  const auto& tools = session_->world().tools;
+  tools_.clear();
+  tools_.resize(tools.size());
+  for (std::size_t k = 0; k < tools.size(); ++k) {
+    const auto& name = tools.tool(static_cast<int>(k)).name;
+    // Poses come from outside: drop the scene's own trajectory (it is for mps_run).
+    session_->world().tools.clear_timeline(static_cast<int>(k));
+    tools_[k].wrench_pub = nh_.advertise<geometry_msgs::WrenchStamped>("tools/" + name + "/wrench", 10);
+    if (pose_source_ == "topic") {
+      tools_[k].pose_sub = nh_.subscribe<geometry_msgs::PoseStamped>(
+          "tools/" + name + "/pose", 100,
+          [this, k](const geometry_msgs::PoseStampedConstPtr& m) { on_pose(static_cast<int>(k), m); });
+    }
+  }
+  have_origin_ = false;
+  events_published_ = 0;
+}
+
+double SimNode::sim_time_of(const ros::Time& stamp) {
+  if (!have_origin_) {
+    // The first stamp seen is sim time 0 (after a reset: the current sim time).
+    origin_ = stamp - ros::Duration(session_->world().time);
+    have_origin_ = true;
+  }
+  return (stamp - origin_).toSec();
+}
+
+void SimNode::warn(const std::string& what) {
+  last_warning_ = what;
+  ROS_WARN_STREAM_THROTTLE(1.0, "mps_sim: " << what);
+}
+
+void SimNode::on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg) {
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_) {
+    warn("pose of tool " + session_->world().tools.tool(tool).name + " is in frame '" +
+         msg->header.frame_id + "', expected '" + world_frame_ + "': ignored");
+    return;
+  }
+  accept_pose(tool, msg->header.stamp, msg->pose);
+  if (mode_ == "lockstep") advance_lockstep();
+}
+
+void SimNode::accept_pose(int tool, const ros::Time& stamp, const geometry_msgs::Pose& msg) {
+  auto& tools = session_->world().tools;
+  const std::string& name = tools.tool(tool).name;
+  mps::Pose pose;
+  const std::string bad = to_pose(msg, pose);
+  if (!bad.empty()) {
+    warn("pose of tool " + name + " rejected: " + bad);
+    return;
+  }
+  double t = sim_time_of(stamp);
+  ToolIo& io = tools_[tool];
+  if (io.has_pose && t <= io.last_stamp) {
+    if (io.last_stamp - t > 1.0) {
+      // Time jumped back (a looping bag, a restarted clock): re-anchor so that this stamp is now.
+      warn("time jumped back " + std::to_string(io.last_stamp - t) + " s on tool " + name +
+           ": re-anchoring stamps at sim time " + std::to_string(session_->world().time));
+      have_origin_ = false;
+      t = sim_time_of(stamp);
+      for (std::size_t k = 0; k < tools_.size(); ++k) {
+        tools.clear_timeline(static_cast<int>(k));
+        tools_[k].has_pose = false;
+      }
+    } else {
+      warn("pose of tool " + name + " out of order (" + std::to_string(io.last_stamp - t) +
+           " s old): ignored");
+      return;
+    }
+  }
+  // A stamp in the past of the simulation is applied now.
+  const double when = std::max(t, session_->world().time + 1e-9);
+  const std::string why = tools.add_pose(tool, when, pose);
+  if (!why.empty()) {
+    warn("pose of tool " + name + " rejected: " + why);
+    return;
+  }
+  io.last_stamp = t;
+  io.has_pose = true;
+}
+
+void SimNode::poll_tf() {
+  auto& tools = session_->world().tools;
+  for (std::size_t k = 0; k < tools_.size(); ++k) {
+    const std::string& frame = tools.tool(static_cast<int>(k)).frame;
+    std::string error;
+    // Time(0): the latest transform; never wait (a wait blocks while /clock is paused).
+    if (!tf_buffer_->canTransform(world_frame_, frame, ros::Time(0), &error)) {
+      warn("no transform " + world_frame_ + " -> " + frame + " (tool keeps its pose): " + error);
+      continue;
+    }
+    const auto tr = tf_buffer_->lookupTransform(world_frame_, frame, ros::Time(0));
+    if (tools_[k].has_pose && sim_time_of(tr.header.stamp) == tools_[k].last_stamp) continue;
+    geometry_msgs::Pose pose;
+    pose.position.x = tr.transform.translation.x;
+    pose.position.y = tr.transform.translation.y;
+    pose.position.z = tr.transform.translation.z;
+    pose.orientation = tr.transform.rotation;
+    accept_pose(static_cast<int>(k), tr.header.stamp, pose);
+  }
+}
+
+void SimNode::on_step_timer(const ros::TimerEvent&) {
+  if (pose_source_ == "tf") poll_tf();
+  if (mode_ == "lockstep") {
+    advance_lockstep();
+    return;
+  }
+  const ros::Time now = ros::Time::now();
+  if (now.isZero()) return;  // use_sim_time and no /clock yet
+  advance(sim_time_of(now), max_substeps_);
+}
+
+void SimNode::advance_lockstep() {
+  // Advance to the newest stamp every tool with poses has reached.
+  double target = 1e300;
+  bool any = false;
+  for (const auto& io : tools_) {
+    if (!io.has_pose) continue;
+    target = std::min(target, io.last_stamp);
+    any = true;
+  }
+  if (any) advance(target, 1000000);
+}
+
+void SimNode::advance(double target, int max_steps) {
+  if (paused_ || !session_->failure().empty()) return;
+  last_advance_ = session_->advance_to(target, max_steps);
+  substeps_since_status_ += last_advance_.steps;
+  total_rollbacks_ += last_advance_.rollbacks;
+  lag_ = target - session_->world().time;
+  if (!session_->failure().empty()) {
+    ROS_ERROR_STREAM("mps_sim: " << session_->failure()
+                                 << " — the node stays up; call ~reset to start again");
+  }
+  if (last_advance_.steps > 0) publish_step_outputs();
+}
+
+void SimNode::publish_step_outputs() {
+  const auto& world = session_->world();
+  const ros::Time stamp = origin_ + ros::Duration(world.time);
+  for (std::size_t k = 0; k < tools_.size(); ++k) {
+    const auto& tool = world.tools.tool(static_cast<int>(k));
+    geometry_msgs::WrenchStamped msg;
+    msg.header.stamp = stamp;
+    msg.header.frame_id = tool.frame;
+    msg.wrench = to_msg(tool.wrench);
+    tools_[k].wrench_pub.publish(msg);
+  }
+  publish_events();
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_cloud_).toSec() >= 1.0 / cloud_rate_) {
+    last_cloud_ = now;
+    publish_clouds();
+  }
+}
+
+void SimNode::publish_clouds() {
+  const auto& world = session_->world();
+  const ros::Time stamp = origin_ + ros::Duration(world.time);
+  const std::pair<ros::Publisher*, CloudKind> clouds[] = {{&fluid_cloud_pub_, CloudKind::Fluid},
+                                                          {&solid_cloud_pub_, CloudKind::Solid},
+                                                          {&tool_cloud_pub_, CloudKind::Tools}};
+  for (const auto& [pub, kind] : clouds) {
+    if (pub->getNumSubscribers() == 0) continue;  // nobody listens: build nothing
+    sensor_msgs::PointCloud2 cloud;
+    cloud.header.stamp = stamp;
+    cloud.header.frame_id = world_frame_;
+    fill_cloud(world, kind, cloud);
+    pub->publish(cloud);
+  }
+}
+
+void SimNode::publish_events() {
+  const auto& events = session_->stepper().events().all();
+  for (; events_published_ < events.size(); ++events_published_) {
+    const auto& e = events[events_published_];
+    if (e.type.rfind("bleeding", 0) == 0) {
+      mps_sim::BleedingEvent msg;
+      msg.header.stamp = origin_ + ros::Duration(e.time);
+      msg.header.frame_id = world_frame_;
+      msg.sequence = bleeding_sequence_++;
+      msg.phase = e.type == "bleeding_start"  ? mps_sim::BleedingEvent::START
+                  : e.type == "bleeding_stop" ? mps_sim::BleedingEvent::STOP
+                                              : mps_sim::BleedingEvent::ONGOING;
+      msg.position.x = e.position.x();
+      msg.position.y = e.position.y();
+      msg.position.z = e.position.z();
+      msg.rate = e.value;
+      bleeding_pub_.publish(msg);
+    } else {
+      warn(e.type + ": " + e.message);
+    }
+  }
+}
+
+void SimNode::on_status_timer(const ros::WallTimerEvent&) {
+  const auto& world = session_->world();
+  const ros::WallTime now = ros::WallTime::now();
+  const double wall = (now - wall_at_status_).toSec();
+  mps_sim::SimStatus s;
+  s.header.stamp = have_origin_ ? origin_ + ros::Duration(world.time) : ros::Time::now();
+  s.scene = session_->scene().name;
+  s.mode = mode_;
+  s.paused = paused_;
+  s.sim_time = world.time;
+  s.real_time_factor = wall > 0.0 ? (world.time - sim_time_at_status_) / wall : 0.0;
+  s.lag = lag_;
+  s.dt = last_advance_.last.dt;
+  s.dt_bound = last_advance_.last.dt_bound;
+  s.substeps = substeps_since_status_;
+  s.solver_iterations = last_advance_.last.solver_iterations;
+  s.solver_residual = last_advance_.last.solver_residual;
+  s.max_density_error = last_advance_.last.max_density_error;
+  const std::size_t tool_particles = [&] {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < world.tools.size(); ++k) n += world.tools.tool(int(k)).particles;
+    return n;
+  }();
+  s.fluid_particles = world.count(mps::ParticleKind::Fluid);
+  s.wall_particles = world.count(mps::ParticleKind::Wall) + world.count(mps::ParticleKind::Dummy) -
+                     tool_particles;
+  s.tool_particles = tool_particles;
+  s.rollbacks = total_rollbacks_;
+  s.events = session_->stepper().events().all().size();
+  s.last_warning = session_->failure().empty() ? last_warning_ : session_->failure();
+  status_pub_.publish(s);
+  diagnostics_.force_update();
+  substeps_since_status_ = 0;
+  sim_time_at_status_ = world.time;
+  wall_at_status_ = now;
+}
+
+void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const auto& world = session_->world();
+  if (!session_->failure().empty()) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, session_->failure());
+  } else if (paused_) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "paused");
+  } else if (mode_ == "realtime" && lag_ > 0.5) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "behind real time");
+  } else if (!last_warning_.empty()) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_warning_);
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
+  }
+  stat.add("scene", session_->scene().name);
+  stat.add("sim time (s)", world.time);
+  stat.add("lag (s)", lag_);
+  stat.add("rollbacks", total_rollbacks_);
+  stat.add("particles", world.particles.size());
+}
+
+bool SimNode::on_reset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  try {
+    start_session();
+    last_warning_.clear();
+    total_rollbacks_ = 0;
+    res.success = true;
+    res.message = "scene " + scene_file_ + " reloaded";
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = e.what();
+  }
+  return true;
+}
+
+bool SimNode::on_pause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  paused_ = req.data;
+  if (!paused_) have_origin_ = false;  // resume from now, not from where the clock went meanwhile
+  res.success = true;
+  res.message = paused_ ? "paused" : "running";
+  return true;
+}
+
+}  // namespace mps_sim

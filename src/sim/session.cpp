@@ -1,0 +1,35 @@
+#include "mps_sim/sim/session.hpp"
+
+namespace mps {
+
+Session::Session(std::string scene_file, std::vector<std::string> overrides)
+    : file_(std::move(scene_file)),
+      overrides_(std::move(overrides)),
+      registry_(EffectRegistry::builtin()),
+      scene_(load_scene(file_, registry_, overrides_)) {}
+
+AdvanceResult Session::advance_to(double target, int max_steps) {
+  AdvanceResult r;
+  World& w = world();
+  // A step shorter than this is not worth taking: the target counts as reached.
+  const double tolerance = 1e-9;
+  while (failure_.empty() && r.steps < max_steps && w.time < target - tolerance) {
+    try {
+      r.last = scene_.stepper->step(target - w.time);
+    } catch (const SimulationFailure& e) {
+      failure_ = e.what();
+      break;
+    }
+    ++r.steps;
+    r.rollbacks += r.last.rollbacks;
+  }
+  r.reached = w.time >= target - tolerance;
+  return r;
+}
+
+void Session::reset() {
+  scene_ = load_scene(file_, registry_, overrides_);
+  failure_.clear();
+}
+
+}  // namespace mps
