@@ -200,15 +200,16 @@ void SimNode::advance_lockstep() {
 
 void SimNode::advance(double target, int max_steps) {
   if (paused_ || !session_->failure().empty()) return;
-  last_advance_ = session_->advance_to(target, max_steps);
-  substeps_since_status_ += last_advance_.steps;
-  total_rollbacks_ += last_advance_.rollbacks;
+  const mps::AdvanceResult r = session_->advance_to(target, max_steps);
+  if (r.steps > 0) last_advance_ = r;  // status shows the last real step
+  substeps_since_status_ += r.steps;
+  total_rollbacks_ += r.rollbacks;
   lag_ = target - session_->world().time;
   if (!session_->failure().empty()) {
     ROS_ERROR_STREAM("mps_sim: " << session_->failure()
                                  << " — the node stays up; call ~reset to start again");
   }
-  if (last_advance_.steps > 0) publish_step_outputs();
+  if (r.steps > 0) publish_step_outputs();
 }
 
 void SimNode::publish_step_outputs() {
