@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(urdfdom REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
@@ -42,6 +43,7 @@ add_library(mps_core
   src/scene/param_reader.cpp
   src/scene/shapes.cpp
   src/scene/scene_loader.cpp
+  src/scene/urdf_tool.cpp
   src/sim/world.cpp
   src/sim/events.cpp
   src/sim/stepper.cpp
@@ -52,8 +54,9 @@ add_library(mps_core
   src/io/vtu_writer.cpp
   src/io/csv_writer.cpp
 )
-target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})
+target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY}
+  ${urdfdom_LIBRARIES})
 target_compile_options(mps_core PRIVATE -Wall -Wextra)
 
 # ---- the ROS layer: a thin wrapper around the core --------------------------------------------------

@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake catkin            # compiler, CMake, catkin (Debian's ROS 1 build system)
   libeigen3-dev libsuitesparse-dev        # linear algebra, CHOLMOD
-  libyaml-cpp-dev                         # scene files
+  libyaml-cpp-dev liburdfdom-dev          # scene files, tool geometry from URDF
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   python3-matplotlib python3-numpy        # plots (run with /usr/bin/python3)
   # Debian's own ROS 1: the node, its messages, tf2, diagnostics, nodelet, bags and rostest

@@ -52,6 +52,7 @@ void SimNode::read_parameters() {
   pnh_.param("cloud_rate", cloud_rate_, 20.0);
   pnh_.param("status_rate", status_rate_, 10.0);
   pnh_.param("max_substeps", max_substeps_, 200);
+  pnh_.param<std::string>("robot_description_param", robot_description_param_, "");
   if (mode_ != "realtime" && mode_ != "lockstep") {
     throw std::runtime_error("parameter " + pnh_.resolveName("mode") + ": '" + mode_ +
                              "' is not realtime or lockstep");
@@ -72,7 +73,15 @@ void SimNode::read_parameters() {
 }
 
 void SimNode::start_session() {
-  session_ = std::make_unique<mps::Session>(scene_file_, overrides_);  // SceneError names the file
+  mps::LoadOptions options{overrides_, "", ""};
+  if (!robot_description_param_.empty()) {
+    const std::string name = nh_.resolveName(robot_description_param_);
+    if (!nh_.getParam(robot_description_param_, options.robot_description)) {
+      throw std::runtime_error("parameter " + name + " (the tools' URDF) is not set");
+    }
+    options.robot_description_source = name;
+  }
+  session_ = std::make_unique<mps::Session>(scene_file_, options);  // SceneError names the file
   const auto& tools = session_->world().tools;
   tools_.clear();
   tools_.resize(tools.size());

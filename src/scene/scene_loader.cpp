@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "mps_sim/scene/param_reader.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/shapes.hpp"
+#include "mps_sim/scene/urdf_tool.hpp"
 
 namespace mps {
 
@@ -386,9 +388,38 @@ Pose read_pose(const ParamReader& p, int d) {
 // A tool: a filled shape in the tool frame; its outer `layers` are wall particles, the core deeper
 // than that is dummy (it only completes the number density). Its pose comes from `pose` and then
 // from `trajectory` (keyframes, interpolated) or, in the ROS node, from tf / PoseStamped.
-void read_tool(const ParamReader& p, World& w) {
+// The tool's shape: scene shape keys, or `urdf: {file, link}` (file relative to the scene file;
+// replaced by the robot_description text when the caller gives one).
+std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOptions& options) {
+  if (!p.has("urdf")) {
+    bool tube = false;
+    return read_shape(p, d, tube);
+  }
+  const ParamReader u = p.child("urdf");
+  u.expect_keys({"file", "link"});
+  const std::string link = u.text("link");
+  if (!options.robot_description.empty()) {
+    return urdf_link_shape(options.robot_description, link, options.robot_description_source);
+  }
+  std::string file = u.text("file");
+  if (!file.empty() && file[0] != '/') {
+    file = (std::filesystem::path(p.file()).parent_path() / file).string();
+  }
+  std::ifstream in(file);
+  if (!in) u.fail("file", "cannot open URDF file " + file);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return urdf_link_shape(text.str(), link, file);
+  } catch (const SceneError& e) {
+    u.fail("file", e.what());
+  }
+}
+
+void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   p.expect_keys({"name", "frame", "material", "shape", "min", "max", "center", "radius", "base",
-                 "axis", "length", "open_ends", "layers", "pose", "trajectory", "max_speed"});
+                 "axis", "length", "open_ends", "layers", "pose", "trajectory", "max_speed",
+                 "urdf"});
   const int d = w.dimension();
   ToolSet::Tool tool;
   tool.name = p.text("name");
@@ -402,8 +433,7 @@ void read_tool(const ParamReader& p, World& w) {
   }
   tool.max_speed = p.positive("max_speed", tool.max_speed);
   if (p.has("pose")) tool.pose = read_pose(p.child("pose"), d);
-  bool tube = false;
-  const auto shape = read_shape(p, d, tube);
+  const auto shape = read_tool_shape(p, d, options);
   const int layers = p.integer("layers", 2);
   if (layers < 1) p.fail("layers", "must be >= 1");
   Vec3 lo, hi;
@@ -438,9 +468,9 @@ void read_tool(const ParamReader& p, World& w) {
 }
 
 Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry& registry,
-                  const std::vector<std::string>& overrides) {
+                  const LoadOptions& options) {
   auto overridden = std::make_shared<std::set<std::string>>();
-  for (const auto& o : overrides) overridden->insert(apply_override(root, file, o));
+  for (const auto& o : options.overrides) overridden->insert(apply_override(root, file, o));
   const ParamReader r(root, file, "", overridden);
   r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
                  "pressure", "collision", "neighbors", "stability", "materials", "bodies",
@@ -494,7 +524,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   }
   std::unordered_set<LatticeKey, LatticeHash> taken;
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
-  for (const auto& tp : r.sequence("tools")) read_tool(tp, w);
+  for (const auto& tp : r.sequence("tools")) read_tool(tp, w, options);
   if (w.count(ParticleKind::Fluid) == 0) r.fail("bodies", "the scene has no fluid particles");
 
   // Domain: given (needed for periodic axes) or the particles' bounding box.
@@ -569,17 +599,22 @@ double estimated_bytes(std::size_t particles, int dimension, double largest_radi
 }
 
 Scene load_scene(const std::string& path, const EffectRegistry& registry,
-                 const std::vector<std::string>& overrides) {
+                 const LoadOptions& options) {
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open scene file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return build_scene(parse(buffer.str(), path), path, registry, overrides);
+  return build_scene(parse(buffer.str(), path), path, registry, options);
+}
+
+Scene load_scene(const std::string& path, const EffectRegistry& registry,
+                 const std::vector<std::string>& overrides) {
+  return load_scene(path, registry, LoadOptions{overrides, "", ""});
 }
 
 Scene load_scene_text(const std::string& yaml, const std::string& name,
                       const EffectRegistry& registry, const std::vector<std::string>& overrides) {
-  return build_scene(parse(yaml, name), name, registry, overrides);
+  return build_scene(parse(yaml, name), name, registry, LoadOptions{overrides, "", ""});
 }
 
 }  // namespace mps

@@ -70,4 +70,44 @@ void CylinderShape::bounds(Vec3& lo, Vec3& hi) const {
   hi = base_.cwiseMax(tip) + Vec3::Constant(r_);
 }
 
+PlacedShape::PlacedShape(std::unique_ptr<Shape> shape, const Vec3& position,
+                         const Eigen::Quaterniond& rotation)
+    : shape_(std::move(shape)), position_(position), rotation_(rotation.normalized()) {}
+
+double PlacedShape::signed_distance(const Vec3& x) const {
+  return shape_->signed_distance(rotation_.conjugate() * (x - position_));
+}
+
+void PlacedShape::bounds(Vec3& lo, Vec3& hi) const {
+  Vec3 l, h;
+  shape_->bounds(l, h);
+  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (int c = 0; c < 8; ++c) {  // the eight corners of the local box, placed
+    const Vec3 corner((c & 1) ? h.x() : l.x(), (c & 2) ? h.y() : l.y(), (c & 4) ? h.z() : l.z());
+    const Vec3 x = position_ + rotation_ * corner;
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+}
+
+UnionShape::UnionShape(std::vector<std::unique_ptr<Shape>> parts) : parts_(std::move(parts)) {}
+
+double UnionShape::signed_distance(const Vec3& x) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& p : parts_) d = std::min(d, p->signed_distance(x));
+  return d;
+}
+
+void UnionShape::bounds(Vec3& lo, Vec3& hi) const {
+  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (const auto& p : parts_) {
+    Vec3 l, h;
+    p->bounds(l, h);
+    lo = lo.cwiseMin(l);
+    hi = hi.cwiseMax(h);
+  }
+}
+
 }  // namespace mps

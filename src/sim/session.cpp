@@ -2,11 +2,11 @@
 
 namespace mps {
 
-Session::Session(std::string scene_file, std::vector<std::string> overrides)
+Session::Session(std::string scene_file, LoadOptions options)
     : file_(std::move(scene_file)),
-      overrides_(std::move(overrides)),
+      options_(std::move(options)),
       registry_(EffectRegistry::builtin()),
-      scene_(load_scene(file_, registry_, overrides_)) {}
+      scene_(load_scene(file_, registry_, options_)) {}
 
 AdvanceResult Session::advance_to(double target, int max_steps) {
   AdvanceResult r;
@@ -28,7 +28,7 @@ AdvanceResult Session::advance_to(double target, int max_steps) {
 }
 
 void Session::reset() {
-  scene_ = load_scene(file_, registry_, overrides_);
+  scene_ = load_scene(file_, registry_, options_);
   failure_.clear();
 }
 

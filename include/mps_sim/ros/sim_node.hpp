@@ -51,7 +51,7 @@ class SimNode {
 
   ros::NodeHandle nh_, pnh_;
   // parameters
-  std::string scene_file_, mode_, pose_source_, world_frame_;
+  std::string scene_file_, mode_, pose_source_, world_frame_, robot_description_param_;
   std::vector<std::string> overrides_;
   double rate_ = 100.0, cloud_rate_ = 20.0, status_rate_ = 10.0;
   int max_substeps_ = 200;

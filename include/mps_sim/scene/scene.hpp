@@ -27,6 +27,15 @@ struct Scene {
   OutputSettings output;
 };
 
+struct LoadOptions {
+  std::vector<std::string> overrides;  // "dotted.key=value"
+  std::string robot_description;       // URDF text for tools with `urdf:` (else their file)
+  std::string robot_description_source;  // its name in errors, e.g. "/robot_description"
+};
+
+Scene load_scene(const std::string& path, const EffectRegistry& registry,
+                 const LoadOptions& options);
+
 // Loads a scene file; overrides are "dotted.key=value" (values in YAML syntax), applied first.
 // Every error is a SceneError whose message is one line naming the file, line and key.
 Scene load_scene(const std::string& path, const EffectRegistry& registry,

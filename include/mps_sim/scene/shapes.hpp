@@ -4,7 +4,9 @@
 //   filled: d < 0;  hollow with thickness t: -t < d < 0;  wall layers: 0 < d < layers * l0.
 // Boxes and cylinder caps use the max-norm, so wall corners are complete (no missing dummies).
 #include <array>
+#include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "mps_sim/mps/types.hpp"
 
@@ -60,6 +62,30 @@ class CylinderShape : public Shape {  // from base along axis for length; a tube
   Vec3 base_, axis_;
   double r_, len_;
   bool open_ends_;
+};
+
+// A shape placed at a pose (the shape is given in its own frame): used for URDF collision parts.
+class PlacedShape : public Shape {
+ public:
+  PlacedShape(std::unique_ptr<Shape> shape, const Vec3& position, const Eigen::Quaterniond& rotation);
+  double signed_distance(const Vec3& x) const override;
+  void bounds(Vec3& lo, Vec3& hi) const override;
+
+ private:
+  std::unique_ptr<Shape> shape_;
+  Vec3 position_;
+  Eigen::Quaterniond rotation_;
+};
+
+// The union of several shapes (signed distance = the smallest).
+class UnionShape : public Shape {
+ public:
+  explicit UnionShape(std::vector<std::unique_ptr<Shape>> parts);
+  double signed_distance(const Vec3& x) const override;
+  void bounds(Vec3& lo, Vec3& hi) const override;
+
+ private:
+  std::vector<std::unique_ptr<Shape>> parts_;
 };
 
 }  // namespace mps

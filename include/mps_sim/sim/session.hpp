@@ -18,7 +18,7 @@ struct AdvanceResult {
 
 class Session {
  public:
-  Session(std::string scene_file, std::vector<std::string> overrides);
+  Session(std::string scene_file, LoadOptions options);
 
   // Steps until world.time reaches target (the last step is shortened to land on it), taking at
   // most max_steps. Does nothing once failed.
@@ -34,7 +34,7 @@ class Session {
 
  private:
   std::string file_;
-  std::vector<std::string> overrides_;
+  LoadOptions options_;
   EffectRegistry registry_;
   Scene scene_;
   std::string failure_;
