@@ -65,6 +65,30 @@ void apply_order(std::vector<T>& v, const std::vector<Index>& order, std::vector
 }
 }  // namespace
 
+void Particles::keep_only(const std::vector<bool>& keep) {
+  if (keep.size() != size()) throw std::invalid_argument("Particles::keep_only: wrong mask size");
+  std::vector<Index> order;
+  order.reserve(size());
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i]) order.push_back(static_cast<Index>(i));
+  }
+  const auto gather = [&](auto& v) {
+    auto copy = v;
+    v.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) v[k] = copy[order[k]];
+  };
+  gather(position);
+  gather(velocity);
+  gather(pressure);
+  gather(number_density);
+  gather(kind);
+  gather(material);
+  gather(on_surface);
+  gather(id);
+  for (auto& [name, f] : scalars_) gather(f);
+  for (auto& [name, f] : vectors_) gather(f);
+}
+
 void Particles::permute(const std::vector<Index>& order) {
   if (order.size() != size()) throw std::invalid_argument("Particles::permute: wrong order size");
   // Scratch buffers are members and swapped, so repeated reorders allocate nothing.

@@ -456,6 +456,21 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
     }
   }
   if (points.empty()) p.fail("shape", "the tool shape holds no particle at this spacing");
+  // Body particles where the tool starts are removed: the tool displaces them.
+  {
+    auto& part = w.particles;
+    std::vector<bool> keep(part.size(), true);
+    bool any = false;
+    const Eigen::Quaterniond inv = tool.pose.orientation.conjugate();
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      const Vec3 local = inv * (part.position[i] - tool.pose.position);
+      if (shape->signed_distance(local) < 0.5 * l0) {
+        keep[i] = false;
+        any = true;
+      }
+    }
+    if (any) part.keep_only(keep);
+  }
   const int index = w.tools.add_tool(w, tool, points, kinds);
   double last = -1e300;
   for (const auto& kp : p.sequence("trajectory")) {

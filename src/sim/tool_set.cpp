@@ -123,8 +123,7 @@ void ToolSet::prepare_step(World& world, double dt, EventLog& events) {
   }
 }
 
-void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbors,
-                               const std::vector<double>& min_pressure, bool use_min_pressure) {
+void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbors) {
   if (tools_.empty()) return;
   const auto& p = world.particles;
   const auto& index = p.scalar_field(kToolIndex);
@@ -143,9 +142,9 @@ void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbo
       const double r2 = r.squaredNorm();
       const double w = weight(std::sqrt(r2), re);
       if (w <= 0.0) continue;
-      const double p_ref = use_min_pressure ? min_pressure[i] : p.pressure[i];
-      // Force of j on i is -m_i/rho_i * coef (p_j - p_ref) r w / r^2 (Eq. 19, 27); j feels minus it.
-      f += volume * coef * (p.pressure[j] - p_ref) * w / r2 * r;
+      // Pair force of the symmetric MPS gradient, V d/n0 (p_i + p_j) r_ij w / r^2: antisymmetric
+      // between i and j, and summed over a tool it is the surface integral of p n.
+      f += volume * coef * (p.pressure[j] + p.pressure[i]) * w / r2 * r;
     }
     force[k] += f;
     torque[k] += (p.position[j] - tools_[k].pose.position).cross(f);

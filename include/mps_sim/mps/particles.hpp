@@ -40,6 +40,8 @@ class Particles {
 
   // Reorders every per-particle array so that new index k holds old particle order[k].
   void permute(const std::vector<Index>& order);
+  // Removes the particles whose keep[i] is false, from every array (ids of the rest are kept).
+  void keep_only(const std::vector<bool>& keep);
 
  private:
   std::map<std::string, std::vector<double>> scalars_;

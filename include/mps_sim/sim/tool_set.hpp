@@ -67,11 +67,13 @@ class ToolSet {
   // Before a step from world.time to world.time + dt: sets tool particle velocities so that the
   // stepper's wall motion brings them to the pose at t + dt (clamped to max_speed).
   void prepare_step(World& world, double dt, EventLog& events);
-  // After the pressure correction: the force of every fluid particle on each tool's particles
-  // (the reaction of the pressure-gradient force of Eq. 19 that tool particles exert, so the
-  // tool force is exactly minus the force on the fluid). min_pressure: p-hat of each particle.
-  void measure_wrenches(const World& world, const NeighborSearch& neighbors,
-                        const std::vector<double>& min_pressure, bool use_min_pressure);
+  // After the pressure correction: the pressure force of the fluid on each tool, summed over
+  // fluid-tool pairs with the symmetric (momentum-conserving) form of the MPS gradient,
+  // F_ij = V d/n0 (p_i + p_j) r_ij w_ij / r_ij^2 (an antisymmetric pair force, so Newton's third
+  // law holds pair by pair). For a submerged body at rest it gives Archimedes' buoyancy (test).
+  // The stepper moves the fluid with the minimum-pressure form (Eq. 19 with p-hat), whose pair
+  // forces are not antisymmetric and do not integrate to the surface force.
+  void measure_wrenches(const World& world, const NeighborSearch& neighbors);
 
  private:
   Pose target_at(const Tool& tool, double t) const;
