@@ -8,7 +8,7 @@ duration: 1.0
 time_step: {mode: fixed, dt: 0.001}
 pressure:
   solver: cg
-  preconditioner: incomplete_cholesky
+  preconditioner: jacobi
   tolerance: 1.0e-8
   relaxation: 0.2
   compressibility: 0.45e-9

@@ -4,7 +4,7 @@ dimension: 3
 spacing: 0.025
 duration: 1.0
 time_step: {mode: fixed, dt: 0.001}
-pressure: {solver: cg, preconditioner: incomplete_cholesky, tolerance: 1.0e-8}
+pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-8}
 materials:
   water: {behaviour: fluid, density: 1000.0, viscosity: 1.0e-6}
   tank: {behaviour: fixed_wall}

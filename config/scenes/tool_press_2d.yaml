@@ -6,7 +6,7 @@ dimension: 2
 spacing: 0.01
 duration: 1.5
 time_step: {mode: adaptive, max_dt: 0.0005, courant: 0.2}
-pressure: {solver: cg, preconditioner: incomplete_cholesky, tolerance: 1.0e-8}
+pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-8}
 materials:
   water: {behaviour: fluid, density: 1000.0, viscosity: 1.0e-6}
   tank: {behaviour: fixed_wall}

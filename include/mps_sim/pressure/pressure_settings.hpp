@@ -6,7 +6,9 @@ namespace mps {
 
 struct PressureSettings {
   std::string solver = "cg";                            // "cholmod" (direct) or "cg"
-  std::string preconditioner = "incomplete_cholesky";  // cg only: "incomplete_cholesky" or "jacobi"
+  // cg only: "jacobi" (default: the same accuracy as incomplete Cholesky at about half the cost
+  // on the shipped scenes, measured by mps_accuracy) or "incomplete_cholesky".
+  std::string preconditioner = "jacobi";
   double tolerance = 1e-8;  // cg: relative residual |b - Ap| / |b|
   int max_iterations = 2000;
   // Free-surface threshold beta: n* < beta n0 => p = 0 (Dirichlet). Chapter and sample code: 0.97.
