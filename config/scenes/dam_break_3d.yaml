@@ -6,6 +6,8 @@ duration: 1.0
 time_step: {mode: fixed, dt: 0.001}
 pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-8}
 collision: {enabled: true, distance: 0.5, restitution: 0.2}
+# A step with any particle faster than 3x the free-fall speed sqrt(2 g H) is rolled back.
+stability: {max_speed: 10.0}
 materials:
   water: {behaviour: fluid, density: 1000.0, viscosity: 1.0e-6}
   tank: {behaviour: fixed_wall}

@@ -5,8 +5,11 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mps_sim");
+  // Held for all of main: when the last NodeHandle goes (as when SimNode's constructor throws),
+  // roscpp shuts down, rosconsole with it, and the fatal message below would never be printed.
+  ros::NodeHandle nh, private_nh("~");
   try {
-    mps_sim::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    mps_sim::SimNode node(nh, private_nh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("mps_sim: " << e.what());

@@ -83,6 +83,10 @@ void SimNode::start_session() {
   }
   session_ = std::make_unique<mps::Session>(scene_file_, options);  // SceneError names the file
   const auto& tools = session_->world().tools;
+  // The old publishers and subscribers live until the new ones exist (end of this function): the
+  // topics stay advertised and subscribed through ~reset, so clients keep their connections and
+  // the first poses after a reset are not lost while they reconnect.
+  const std::vector<ToolIo> previous = std::move(tools_);
   tools_.clear();
   tools_.resize(tools.size());
   for (std::size_t k = 0; k < tools.size(); ++k) {

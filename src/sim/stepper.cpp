@@ -67,8 +67,8 @@ StepReport Stepper::step(double max_dt) {
     world_.tools = last_good_tools_;
     ++report.rollbacks;
     std::ostringstream msg;
-    msg << "step " << world_.step << " at t=" << world_.time << " s rolled back (" << report.dt_bound
-        << "), retrying with dt=" << dt / 2;
+    msg << "step " << world_.step << " at t=" << world_.time << " s with dt=" << dt
+        << " rolled back (" << report.failure << "), retrying with dt=" << dt / 2;
     events_.emit(world_.time, "rollback", msg.str());
     dt *= 0.5;
     dt_scale_ *= 0.5;
@@ -76,10 +76,13 @@ StepReport Stepper::step(double max_dt) {
     if (report.rollbacks > settings_.stability.max_rollbacks || dt < settings_.time_step.min_dt) {
       throw SimulationFailure("simulation failed at t=" + std::to_string(world_.time) +
                               " s: still unstable after " + std::to_string(report.rollbacks) +
-                              " rollbacks (dt=" + std::to_string(dt) + " s)");
+                              " rollbacks (dt=" + std::to_string(dt) + " s; " + report.failure +
+                              ")");
     }
   }
-  if (report.rollbacks == 0) dt_scale_ = std::min(1.0, dt_scale_ * 2.0);
+  // After a rollback the step grows back slowly (10 % per good step), so a requested Courant number
+  // beyond what the scene tolerates settles near the largest stable step instead of oscillating.
+  if (report.rollbacks == 0) dt_scale_ = std::min(1.0, dt_scale_ * 1.1);
   report.dt = dt;
   world_.time += dt;
   ++world_.step;
@@ -118,9 +121,8 @@ bool Stepper::advance(double dt, StepReport& report) {
   if (!report.solver_converged) {
     // A failed factorisation (matrix not positive definite) or a CG that did not reach its
     // tolerance: the pressure cannot be trusted, so the step is rolled back with a smaller dt.
-    events_.emit(world_.time, "solver_not_converged",
-                 solver_->name() + " did not converge (residual " +
-                     std::to_string(report.solver_residual) + ")");
+    report.failure = solver_->name() + " did not converge (residual " +
+                     std::to_string(report.solver_residual) + ")";
     return false;
   }
 
@@ -307,9 +309,21 @@ bool Stepper::state_is_sane(double dt, StepReport& report) const {
     if (ok && moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
   }
   report.max_speed = umax;
-  if (!finite) return false;
-  if (umax > settings_.stability.max_speed) return false;
-  return umax * dt / world_.spacing <= settings_.stability.max_courant;
+  if (!finite) {
+    report.failure = "NaN or Inf in the state";
+    return false;
+  }
+  if (umax > settings_.stability.max_speed) {
+    report.failure = "speed " + std::to_string(umax) + " m/s > max_speed " +
+                     std::to_string(settings_.stability.max_speed);
+    return false;
+  }
+  if (umax * dt / world_.spacing > settings_.stability.max_courant) {
+    report.failure = "Courant number " + std::to_string(umax * dt / world_.spacing) +
+                     " > max_courant " + std::to_string(settings_.stability.max_courant);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace mps

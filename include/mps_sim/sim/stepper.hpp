@@ -46,6 +46,7 @@ struct StepReport {
   bool solver_converged = true;
   double max_density_error = 0.0;  // max |n* - n0| / n0 over interior fluid particles
   double max_speed = 0.0;
+  std::string failure;  // why the last attempt was rolled back (empty if none was)
   PhaseTimes phase;
 };
 

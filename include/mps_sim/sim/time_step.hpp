@@ -13,8 +13,10 @@ struct TimeStepSettings {
 
 struct StabilitySettings {
   // After a step, max|u| dt / l0 above this (or any NaN/Inf) rolls the step back with half the dt.
-  double max_courant = 1.0;
-  double max_speed = 1e3;  // m/s, a hard bound on any particle speed
+  // 0.5: measured on the dam break, requested Courant numbers of 1 and 2 then complete (with
+  // rollbacks), while a bound of 1.0 lets the impact on the far wall blow up.
+  double max_courant = 0.5;
+  double max_speed = 1e3;  // m/s, a hard bound on any particle speed (set a physical one per scene)
   int max_rollbacks = 8;
 };
 
