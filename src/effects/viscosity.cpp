@@ -1,24 +1,61 @@
 #include "mps_sim/effects/viscosity.hpp"
 
 #include <algorithm>
+#include <limits>
+
+#include "mps_sim/mps/kernel.hpp"
 
 namespace mps {
 
 std::unique_ptr<Effect> Viscosity::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type"});
+  params.expect_keys({"type", "no_slip"});
   (void)world;
-  return std::make_unique<Viscosity>();
+  const std::string no_slip = params.text("no_slip", "mirror");
+  if (no_slip != "mirror" && no_slip != "wall_velocity") {
+    params.fail("no_slip", "expected mirror or wall_velocity (got '" + no_slip + "')");
+  }
+  return std::make_unique<Viscosity>(no_slip == "mirror");
 }
 
 void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
-  const auto& p = ctx.world.particles;
-  const auto& materials = ctx.world.materials;
+  const World& w = ctx.world;
+  const auto& p = w.particles;
   const auto n = static_cast<Index>(p.size());
-#pragma omp parallel for schedule(static)
+  const bool mirror = mirror_ && p.has_field(kWallDistance);
+  const std::vector<double>* depth = mirror ? &p.scalar_field(kWallDistance) : nullptr;
+  const double re = w.re_laplacian();
+  const double coef = ctx.ops.laplacian_coefficient();
+  const double l0 = w.spacing;
+#pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     if (!moves_freely(p.kind[i])) continue;
-    const double nu = materials[p.material[i]].viscosity;
-    if (nu > 0.0) acc[i] += nu * ctx.ops.laplacian(i, p.velocity);
+    const double nu = w.materials[p.material[i]].viscosity;
+    if (nu <= 0.0) continue;
+    if (!mirror) {
+      acc[i] += nu * ctx.ops.laplacian(i, p.velocity);
+      continue;
+    }
+    // i's distance to the wall surface, from its nearest wall neighbour (at least l0/2, the
+    // closest a lattice particle sits to a wall, so the extrapolation ratio stays bounded).
+    double di = std::numeric_limits<double>::infinity();
+    for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
+      if (moves_freely(p.kind[*jp])) continue;
+      di = std::min(di, w.domain.displacement(p.position[i], p.position[*jp]).norm() - (*depth)[*jp]);
+    }
+    di = std::max(di, 0.5 * l0);
+    Vec3 sum = Vec3::Zero();
+    for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
+      const Index j = *jp;
+      const double wij = weight(w.domain.displacement(p.position[i], p.position[j]).norm(), re);
+      if (wij <= 0.0) continue;
+      Vec3 uj = p.velocity[j];
+      if (!moves_freely(p.kind[j])) {
+        const double ratio = std::min((*depth)[j] / di, 1.5 * w.radii.laplacian);
+        uj = p.velocity[j] - ratio * (p.velocity[i] - p.velocity[j]);
+      }
+      sum += (uj - p.velocity[i]) * wij;
+    }
+    acc[i] += nu * coef * sum;
   }
 }
 

@@ -343,6 +343,7 @@ void fill_body(const BodySpec& b, World& w,
         const Index idx = w.particles.add(x, kind, b.material);
         w.particles.velocity[idx] =
             b.wall ? w.materials[b.material].wall_velocity : b.velocity;
+        if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = sd;
       }
     }
   }
@@ -441,6 +442,7 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   const double l0 = w.spacing;
   std::vector<Vec3> points;
   std::vector<ParticleKind> kinds;
+  std::vector<double> depths;  // distance below the tool's surface
   const double eps = 1e-9 * l0;
   const auto k0 = [&](int a) { return static_cast<std::int64_t>(std::floor(lo[a] / l0 - 0.5)) - 1; };
   const auto k1 = [&](int a) { return static_cast<std::int64_t>(std::ceil(hi[a] / l0 - 0.5)) + 1; };
@@ -452,6 +454,7 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
         if (sd >= -eps || !shape->admits(x)) continue;
         points.push_back(x);
         kinds.push_back(sd > -layers * l0 ? ParticleKind::Wall : ParticleKind::Dummy);
+        depths.push_back(-sd);
       }
     }
   }
@@ -472,6 +475,10 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
     if (any) part.keep_only(keep);
   }
   const int index = w.tools.add_tool(w, tool, points, kinds);
+  {
+    auto& depth = w.particles.scalar_field(kWallDistance);
+    for (std::size_t n = 0; n < depths.size(); ++n) depth[depth.size() - depths.size() + n] = depths[n];
+  }
   double last = -1e300;
   for (const auto& kp : p.sequence("trajectory")) {
     const double t = kp.number("t");
@@ -538,6 +545,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     r.fail("spacing", msg.str());
   }
   std::unordered_set<LatticeKey, LatticeHash> taken;
+  w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
   for (const auto& tp : r.sequence("tools")) read_tool(tp, w, options);
   if (w.count(ParticleKind::Fluid) == 0) r.fail("bodies", "the scene has no fluid particles");

@@ -10,6 +10,10 @@
 
 namespace mps {
 
+// Field of wall, dummy and tool particles: their distance behind the wall surface (m), set when the
+// body is built; 0 for fluid. Used for the no-slip condition (Viscosity).
+inline constexpr const char* kWallDistance = "wall_distance";
+
 class Particles {
  public:
   std::vector<Vec3> position;
