@@ -25,7 +25,7 @@
   <depend>suitesparse</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>rosbag</test_depend>
+  <exec_depend>rosbag</exec_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

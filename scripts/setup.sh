@@ -13,7 +13,7 @@ PACKAGES=(
   ros-base-dev ros-message-generation ros-std-msgs libstd-srvs-dev python3-std-srvs
   ros-sensor-msgs ros-geometry-msgs python3-geometry-msgs python3-sensor-msgs
   libtf2-ros-dev libtf2-eigen-dev libdiagnostic-updater-dev libnodeletlib-dev pluginlib-dev
-  librosbag-dev python3-rosbag librostest-dev python3-rostest rosbash
+  librosbag-dev python3-rosbag python3-tf2-msgs librostest-dev python3-rostest rosbash
 )
 
 missing=()

@@ -53,3 +53,80 @@ mps_add_test(unit_effect_registry unit test/unit/effect_registry_test.cpp TIMEOU
 mps_add_test(unit_scene_errors unit test/unit/scene_errors_test.cpp TIMEOUT 60)
 mps_add_test(unit_scene_overrides unit test/unit/scene_overrides_test.cpp TIMEOUT 60)
 mps_add_test(unit_particles_permute unit test/unit/particles_permute_test.cpp TIMEOUT 60)
+mps_add_test(unit_tool_set unit test/unit/tool_set_test.cpp TIMEOUT 60)
+
+# ---- validation: physics against independent answers -------------------------------------------
+mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
+
+# ---- stability: the hard-case suite -------------------------------------------------------------
+mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp TIMEOUT 600)
+
+# ---- ROS layer ---------------------------------------------------------------------------------
+# conversions (no roscore): label unit, links the ROS wrapper library too.
+mps_add_test(unit_ros_conversions unit test/unit/ros_conversions_test.cpp TIMEOUT 60)
+if(TARGET unit_ros_conversions)
+  target_link_libraries(unit_ros_conversions mps_ros)
+endif()
+
+# rostests (label "ros"): each .test file starts mps_sim_node on rostest's own roscore (a random
+# port) and runs a gtest client or hztest against it. CTest names: _ctest_mps_sim_rostest_test_ros_<file>.
+find_package(rostest REQUIRED)
+# mps_add_rostest(NAME TEST_FILE SOURCE... [TIMEOUT seconds])
+function(mps_add_rostest name launch)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_rostest_gtest(${name} ${launch} ${ARG_UNPARSED_ARGUMENTS})
+  if(NOT TARGET ${name})
+    return()
+  endif()
+  # The sources have their own main (ros::init before the tests): no gtest_main.
+  target_link_libraries(${name} mps_ros ${catkin_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
+  target_compile_definitions(${name} PRIVATE MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MPS_SIM_NODE="$<TARGET_FILE:mps_sim_node>")
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  add_dependencies(${name} mps_sim_node)
+  string(REPLACE "/" "_" test_name "${launch}")
+  set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${test_name}
+    PROPERTIES LABELS "ros" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+mps_add_rostest(ros_realtime_test test/ros/realtime.test test/ros/realtime_test.cpp TIMEOUT 120)
+mps_add_rostest(ros_lockstep_test test/ros/lockstep.test test/ros/lockstep_test.cpp TIMEOUT 300)
+mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_test.cpp TIMEOUT 180)
+
+# Every launch file parses and names existing packages and executables (roslaunch-check, no
+# roscore; scene.launch's required `scene` arg may stay unset). USE_TEST_DEPENDENCIES: rosbag
+# is only a test_depend in package.xml so far (the launch files run it: it should be an exec_depend).
+find_package(roslaunch REQUIRED)
+roslaunch_add_file_check(launch IGNORE_UNSET_ARGS USE_TEST_DEPENDENCIES DEPENDENCIES mps_sim_node)
+set_tests_properties(_ctest_${PROJECT_NAME}_roslaunch-check_launch PROPERTIES LABELS "ros" TIMEOUT 60)
+
+# ---- physics validation against independent answers, and hard cases (label validation/stability)
+# Hydrostatics (rho g h), plane Poiseuille start-up and steady flow (Fourier series / parabola),
+# dam-break front against Martin & Moyce (1952); large time steps and forced rollbacks
+# (the long run, Courant sweep and overlapping start are in hard_cases_test.cpp). The measured errors and the reasons for each tolerance are in
+# the comments at the top of each file.
+mps_add_test(validation_hydrostatic_tank validation test/validation/hydrostatic_test.cpp TIMEOUT 180)
+mps_add_test(validation_poiseuille_series validation test/validation/poiseuille_test.cpp TIMEOUT 180)
+mps_add_test(validation_dam_break_front validation test/validation/dam_break_test.cpp TIMEOUT 180)
+mps_add_test(stability_dam_break_large_dt stability test/stability/dam_break_courant_test.cpp TIMEOUT 300)
+mps_add_test(stability_rollback stability test/stability/rollback_test.cpp TIMEOUT 180)
+# These small 2D runs gain nothing from threads, and on a shared, oversubscribed machine libgomp's
+# default busy-waiting made a 7 s run take 57 s (measured, 2 cores, load ~4): let idle threads sleep.
+foreach(t validation_hydrostatic_tank validation_poiseuille_series validation_dam_break_front
+    stability_dam_break_large_dt stability_rollback stability_hard_cases
+    validation_tool_buoyancy)
+  if(TARGET ${t})
+    set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  endif()
+endforeach()
+
+# ---- accuracy: the quick accuracy-versus-cost report still runs end to end (label accuracy) ----
+add_test(NAME accuracy_quick
+  COMMAND mps_accuracy --quick --threads 1 --out ${CMAKE_BINARY_DIR}/accuracy
+          --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
+set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
+  ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

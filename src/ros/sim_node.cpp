@@ -29,7 +29,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   }
   diagnostics_.setHardwareID("mps_sim");
   diagnostics_.add("simulation", this, &SimNode::diagnose);
-  step_timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &SimNode::on_step_timer, this);
+  step_timer_ =
+      nh_.createWallTimer(ros::WallDuration(1.0 / rate_), &SimNode::on_step_timer, this);
   status_timer_ =
       nh_.createWallTimer(ros::WallDuration(1.0 / status_rate_), &SimNode::on_status_timer, this);
   wall_at_status_ = ros::WallTime::now();
@@ -53,6 +54,12 @@ void SimNode::read_parameters() {
   pnh_.param("status_rate", status_rate_, 10.0);
   pnh_.param("max_substeps", max_substeps_, 200);
   pnh_.param<std::string>("robot_description_param", robot_description_param_, "");
+  pnh_.param("delay", delay_, 0.1);
+  pnh_.param("step_budget", step_budget_, 0.05);
+  if (delay_ < 0.0) throw std::runtime_error("parameter " + pnh_.resolveName("delay") + " must be >= 0");
+  if (!(step_budget_ > 0.0)) {
+    throw std::runtime_error("parameter " + pnh_.resolveName("step_budget") + " must be > 0");
+  }
   if (mode_ != "realtime" && mode_ != "lockstep") {
     throw std::runtime_error("parameter " + pnh_.resolveName("mode") + ": '" + mode_ +
                              "' is not realtime or lockstep");
@@ -188,7 +195,7 @@ void SimNode::poll_tf() {
   }
 }
 
-void SimNode::on_step_timer(const ros::TimerEvent&) {
+void SimNode::on_step_timer(const ros::WallTimerEvent&) {
   if (pose_source_ == "tf") poll_tf();
   if (mode_ == "lockstep") {
     advance_lockstep();
@@ -196,7 +203,9 @@ void SimNode::on_step_timer(const ros::TimerEvent&) {
   }
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;  // use_sim_time and no /clock yet
-  advance(sim_time_of(now), max_substeps_);
+  // The simulation runs `delay` behind ROS time, so poses that arrive with a little latency are
+  // still ahead of it and are interpolated, not applied late in a jump.
+  advance(sim_time_of(now) - delay_, max_substeps_);
 }
 
 void SimNode::advance_lockstep() {
@@ -213,7 +222,20 @@ void SimNode::advance_lockstep() {
 
 void SimNode::advance(double target, int max_steps) {
   if (paused_ || !session_->failure().empty()) return;
-  const mps::AdvanceResult r = session_->advance_to(target, max_steps);
+  // Steps one at a time within a wall-clock budget, so that one call never holds the node (its
+  // status, services, poses) for long; what is left is done on the next call and shows as lag.
+  const ros::WallTime start = ros::WallTime::now();
+  mps::AdvanceResult r;
+  while (r.steps < max_steps && (ros::WallTime::now() - start).toSec() < step_budget_) {
+    const mps::AdvanceResult one = session_->advance_to(target, 1);
+    if (one.steps == 0) break;
+    r.steps += one.steps;
+    r.rollbacks += one.rollbacks;
+    r.last = one.last;
+    // Lock-step: one wrench per step, so the output does not depend on how steps were batched.
+    if (mode_ == "lockstep") publish_wrenches();
+  }
+  r.reached = session_->world().time >= target - 1e-9;
   if (r.steps > 0) last_advance_ = r;  // status shows the last real step
   substeps_since_status_ += r.steps;
   total_rollbacks_ += r.rollbacks;
@@ -226,6 +248,16 @@ void SimNode::advance(double target, int max_steps) {
 }
 
 void SimNode::publish_step_outputs() {
+  if (mode_ != "lockstep") publish_wrenches();
+  publish_events();
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_cloud_).toSec() >= 1.0 / cloud_rate_) {
+    last_cloud_ = now;
+    publish_clouds();
+  }
+}
+
+void SimNode::publish_wrenches() {
   const auto& world = session_->world();
   const ros::Time stamp = origin_ + ros::Duration(world.time);
   for (std::size_t k = 0; k < tools_.size(); ++k) {
@@ -235,12 +267,6 @@ void SimNode::publish_step_outputs() {
     msg.header.frame_id = tool.frame;
     msg.wrench = to_msg(tool.wrench);
     tools_[k].wrench_pub.publish(msg);
-  }
-  publish_events();
-  const ros::WallTime now = ros::WallTime::now();
-  if ((now - last_cloud_).toSec() >= 1.0 / cloud_rate_) {
-    last_cloud_ = now;
-    publish_clouds();
   }
 }
 
@@ -345,6 +371,8 @@ bool SimNode::on_reset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&
     start_session();
     last_warning_.clear();
     total_rollbacks_ = 0;
+    sim_time_at_status_ = 0.0;
+    substeps_since_status_ = 0;
     res.success = true;
     res.message = "scene " + scene_file_ + " reloaded";
   } catch (const std::exception& e) {

@@ -35,12 +35,13 @@ class SimNode {
   void start_session();
   void on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg);
   void accept_pose(int tool, const ros::Time& stamp, const geometry_msgs::Pose& pose);
-  void on_step_timer(const ros::TimerEvent& event);
+  void on_step_timer(const ros::WallTimerEvent& event);
   void on_status_timer(const ros::WallTimerEvent& event);
   void poll_tf();
   void advance_lockstep();
   void advance(double target, int max_steps);
   void publish_step_outputs();
+  void publish_wrenches();
   void publish_clouds();
   void publish_events();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -55,12 +56,16 @@ class SimNode {
   std::vector<std::string> overrides_;
   double rate_ = 100.0, cloud_rate_ = 20.0, status_rate_ = 10.0;
   int max_substeps_ = 200;
+  double delay_ = 0.1;        // s the realtime simulation runs behind ROS time
+  double step_budget_ = 0.05;  // s of wall time one timer tick or pose may spend stepping
 
   std::unique_ptr<mps::Session> session_;
   std::vector<ToolIo> tools_;
   ros::Publisher fluid_cloud_pub_, solid_cloud_pub_, tool_cloud_pub_, status_pub_, bleeding_pub_;
   ros::ServiceServer reset_srv_, pause_srv_;
-  ros::Timer step_timer_;
+  // A wall timer: with use_sim_time it keeps stepping while /clock is paused or has stopped (a
+  // bag at its end), so a simulation behind ROS time catches up instead of freezing there.
+  ros::WallTimer step_timer_;
   ros::WallTimer status_timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

@@ -96,7 +96,7 @@ class Stepper {
   Particles last_good_;  // state before the step, for rollback (effect fields included)
   EventLog events_;
   PhaseTimes total_;
-  double dt_scale_ = 1.0;  // < 1 after a rollback, recovers by 2x per good step
+  double dt_scale_ = 1.0;  // < 1 after a rollback, recovers by 10 % per good step
 };
 
 }  // namespace mps
