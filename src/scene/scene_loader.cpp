@@ -564,11 +564,17 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
       }
     }
   } else {
-    w.domain.min = w.domain.max = w.particles.position.front();
+    // Without a domain block: the particles' bounding box grown by its own size on every side,
+    // room for splashes; a particle beyond it has left the scene (see Stepper).
+    Vec3 lo = w.particles.position.front(), hi = lo;
     for (const auto& x : w.particles.position) {
-      w.domain.min = w.domain.min.cwiseMin(x);
-      w.domain.max = w.domain.max.cwiseMax(x);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
     }
+    const Vec3 size = hi - lo;
+    w.domain.min = lo - size;
+    w.domain.max = hi + size;
+    if (d == 2) w.domain.min.z() = w.domain.max.z() = 0.0;
   }
 
   // Effects: only those listed are constructed, in the registry's order.

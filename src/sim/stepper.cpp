@@ -83,11 +83,38 @@ StepReport Stepper::step(double max_dt) {
   // After a rollback the step grows back slowly (10 % per good step), so a requested Courant number
   // beyond what the scene tolerates settles near the largest stable step instead of oscillating.
   if (report.rollbacks == 0) dt_scale_ = std::min(1.0, dt_scale_ * 1.1);
+  // Frequent rollbacks must not shrink later steps without bound: the reduction carried over
+  // between steps stops at 1/16 (within one step, max_rollbacks halvings still apply).
+  dt_scale_ = std::max(dt_scale_, 1.0 / 16.0);
   report.dt = dt;
   world_.time += dt;
   ++world_.step;
+  remove_escaped(report);
   total_ += report.phase;
   return report;
+}
+
+void Stepper::remove_escaped(StepReport& report) {
+  // A fluid particle that left the domain (a splash over a tank wall, falling for ever) is removed
+  // and reported, never silently: left in, it would accelerate without bound and stretch the
+  // neighbour grid over the whole fall.
+  auto& p = world_.particles;
+  std::size_t gone = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (moves_freely(p.kind[i]) && !world_.domain.contains(p.position[i])) ++gone;
+  }
+  if (gone == 0) return;
+  std::vector<bool> keep(p.size());
+  Vec3 where = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    keep[i] = !(moves_freely(p.kind[i]) && !world_.domain.contains(p.position[i]));
+    if (!keep[i]) where = p.position[i];
+  }
+  p.keep_only(keep);
+  report.particles_left += gone;
+  events_.emit(world_.time, "particles_left_domain",
+               std::to_string(gone) + " fluid particle(s) left the domain and were removed",
+               where, static_cast<double>(gone));
 }
 
 bool Stepper::advance(double dt, StepReport& report) {

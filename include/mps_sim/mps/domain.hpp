@@ -27,6 +27,14 @@ struct Domain {
     return d;
   }
 
+  // Inside the box on every non-periodic axis (periodic axes always are, after wrap()).
+  bool contains(const Vec3& x) const {
+    for (int a = 0; a < dimension; ++a) {
+      if (!periodic[a] && (x[a] < min[a] || x[a] > max[a])) return false;
+    }
+    return true;
+  }
+
   // Wraps a position back into the box on periodic axes.
   void wrap(Vec3& x) const {
     for (int a = 0; a < 3; ++a) {

@@ -47,6 +47,7 @@ struct StepReport {
   double max_density_error = 0.0;  // max |n* - n0| / n0 over interior fluid particles
   double max_speed = 0.0;
   std::string failure;  // why the last attempt was rolled back (empty if none was)
+  std::size_t particles_left = 0;  // fluid particles removed because they left the domain
   PhaseTimes phase;
 };
 
@@ -74,6 +75,7 @@ class Stepper {
 
  private:
   bool advance(double dt, StepReport& report);
+  void remove_escaped(StepReport& report);
   void build_neighbors(bool allow_reorder);
   bool neighbors_still_valid() const;
   void move_explicitly(double dt, const std::vector<Vec3>& acc);
