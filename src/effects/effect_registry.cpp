@@ -11,7 +11,9 @@ void EffectRegistry::add(const std::string& name, int rank, Creator creator) {
   entries_[name] = Entry{rank, std::move(creator)};
 }
 
-int EffectRegistry::rank(const std::string& name) const { return entries_.at(name).rank; }
+int EffectRegistry::rank(const std::string& name) const {
+  return entries_.at(name).rank;
+}
 
 std::vector<std::string> EffectRegistry::names() const {
   std::vector<std::string> out;

@@ -40,7 +40,8 @@ void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& ac
     double di = std::numeric_limits<double>::infinity();
     for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
       if (moves_freely(p.kind[*jp])) continue;
-      di = std::min(di, w.domain.displacement(p.position[i], p.position[*jp]).norm() - (*depth)[*jp]);
+      di = std::min(di,
+                    w.domain.displacement(p.position[i], p.position[*jp]).norm() - (*depth)[*jp]);
     }
     di = std::max(di, 0.5 * l0);
     Vec3 sum = Vec3::Zero();

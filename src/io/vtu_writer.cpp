@@ -25,7 +25,8 @@ void write_vtu(const std::string& path, const World& world) {
   const auto& p = world.particles;
   const std::size_t n = p.size();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n";
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
+      << "\">\n";
   out << "<Points>\n";
   data_array(out, "position", 3, n, [&](std::size_t i, int c) { return p.position[i][c]; });
   out << "</Points>\n<PointData>\n";

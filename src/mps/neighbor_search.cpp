@@ -1,10 +1,10 @@
 #include "mps_sim/mps/neighbor_search.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <omp.h>
 
 namespace mps {
 

@@ -8,7 +8,9 @@
 
 namespace mps {
 
-double KernelRadii::largest() const { return std::max({number_density, gradient, laplacian}); }
+double KernelRadii::largest() const {
+  return std::max({number_density, gradient, laplacian});
+}
 
 ReferenceDensity reference_density(int dimension, double spacing, const KernelRadii& radii) {
   if (dimension != 2 && dimension != 3) throw std::invalid_argument("dimension must be 2 or 3");

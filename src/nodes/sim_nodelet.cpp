@@ -1,8 +1,8 @@
 // The same wrapper as a nodelet: mps_sim/SimNodelet.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "mps_sim/ros/sim_node.hpp"
 

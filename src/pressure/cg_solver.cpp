@@ -32,8 +32,7 @@ class CgSolver : public PressureSolver {
 
  private:
   std::string name_;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                           Preconditioner>
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Preconditioner>
       cg_;
 };
 

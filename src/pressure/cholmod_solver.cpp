@@ -38,6 +38,8 @@ class CholmodSolver : public PressureSolver {
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
 };
 
-std::unique_ptr<PressureSolver> make_cholmod_solver() { return std::make_unique<CholmodSolver>(); }
+std::unique_ptr<PressureSolver> make_cholmod_solver() {
+  return std::make_unique<CholmodSolver>();
+}
 
 }  // namespace mps

@@ -13,8 +13,8 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   const auto n = static_cast<Index>(p.size());
   const double re = world.re_laplacian();
   const double n0 = world.reference.n0_number_density;
-  const double a = 2.0 * world.dimension() /
-                   (world.reference.lambda * world.reference.n0_laplacian);
+  const double a =
+      2.0 * world.dimension() / (world.reference.lambda * world.reference.n0_laplacian);
   const double inv_dt2 = 1.0 / (dt * dt);
   const bool mixed = settings.source == "mixed";
   const MpsOperators ops(world, neighbors);

@@ -47,13 +47,16 @@ geometry_msgs::Wrench to_msg(const mps::Wrench& w) {
 
 namespace {
 
-bool belongs(const mps::World& world, std::size_t i, CloudKind kind, const std::vector<double>* tool) {
+bool belongs(const mps::World& world, std::size_t i, CloudKind kind,
+             const std::vector<double>* tool) {
   const bool is_tool = tool && (*tool)[i] >= 0.0;
   switch (kind) {
-    case CloudKind::Fluid: return mps::moves_freely(world.particles.kind[i]);
+    case CloudKind::Fluid:
+      return mps::moves_freely(world.particles.kind[i]);
     case CloudKind::Solid:
       return world.particles.kind[i] == mps::ParticleKind::Wall && !is_tool;
-    case CloudKind::Tools: return is_tool && world.particles.kind[i] != mps::ParticleKind::Dummy;
+    case CloudKind::Tools:
+      return is_tool && world.particles.kind[i] != mps::ParticleKind::Dummy;
   }
   return false;
 }
@@ -92,22 +95,41 @@ void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud
         sp(cloud, "speed");
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!belongs(world, i, kind, tool)) continue;
-      *x = p.position[i].x(); *y = p.position[i].y(); *z = p.position[i].z();
-      *vx = p.velocity[i].x(); *vy = p.velocity[i].y(); *vz = p.velocity[i].z();
+      *x = p.position[i].x();
+      *y = p.position[i].y();
+      *z = p.position[i].z();
+      *vx = p.velocity[i].x();
+      *vy = p.velocity[i].y();
+      *vz = p.velocity[i].z();
       *pr = p.pressure[i];
       *nd = p.number_density[i];
       *mat = p.material[i];
       *sp = p.velocity[i].norm();
-      ++x; ++y; ++z; ++vx; ++vy; ++vz; ++pr; ++nd; ++mat; ++sp;
+      ++x;
+      ++y;
+      ++z;
+      ++vx;
+      ++vy;
+      ++vz;
+      ++pr;
+      ++nd;
+      ++mat;
+      ++sp;
     }
   } else {
     sensor_msgs::PointCloud2Iterator<float> idx(cloud, "index");
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!belongs(world, i, kind, tool)) continue;
-      *x = p.position[i].x(); *y = p.position[i].y(); *z = p.position[i].z();
+      *x = p.position[i].x();
+      *y = p.position[i].y();
+      *z = p.position[i].z();
       *pr = p.pressure[i];
       *idx = kind == CloudKind::Tools ? (*tool)[i] : p.material[i];
-      ++x; ++y; ++z; ++pr; ++idx;
+      ++x;
+      ++y;
+      ++z;
+      ++pr;
+      ++idx;
     }
   }
 }

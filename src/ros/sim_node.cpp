@@ -29,8 +29,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   }
   diagnostics_.setHardwareID("mps_sim");
   diagnostics_.add("simulation", this, &SimNode::diagnose);
-  step_timer_ =
-      nh_.createWallTimer(ros::WallDuration(1.0 / rate_), &SimNode::on_step_timer, this);
+  step_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / rate_), &SimNode::on_step_timer, this);
   status_timer_ =
       nh_.createWallTimer(ros::WallDuration(1.0 / status_rate_), &SimNode::on_status_timer, this);
   wall_at_status_ = ros::WallTime::now();
@@ -56,7 +55,8 @@ void SimNode::read_parameters() {
   pnh_.param<std::string>("robot_description_param", robot_description_param_, "");
   pnh_.param("delay", delay_, 0.1);
   pnh_.param("step_budget", step_budget_, 0.05);
-  if (delay_ < 0.0) throw std::runtime_error("parameter " + pnh_.resolveName("delay") + " must be >= 0");
+  if (delay_ < 0.0)
+    throw std::runtime_error("parameter " + pnh_.resolveName("delay") + " must be >= 0");
   if (!(step_budget_ > 0.0)) {
     throw std::runtime_error("parameter " + pnh_.resolveName("step_budget") + " must be > 0");
   }
@@ -65,11 +65,12 @@ void SimNode::read_parameters() {
                              "' is not realtime or lockstep");
   }
   if (pose_source_ != "topic" && pose_source_ != "tf") {
-    throw std::runtime_error("parameter " + pnh_.resolveName("pose_source") + ": '" +
-                             pose_source_ + "' is not topic or tf");
+    throw std::runtime_error("parameter " + pnh_.resolveName("pose_source") + ": '" + pose_source_ +
+                             "' is not topic or tf");
   }
   for (const auto& [name, value] : {std::pair<const char*, double>{"rate", rate_},
-                                    {"cloud_rate", cloud_rate_}, {"status_rate", status_rate_}}) {
+                                    {"cloud_rate", cloud_rate_},
+                                    {"status_rate", status_rate_}}) {
     if (!(value > 0.0)) {
       throw std::runtime_error("parameter " + pnh_.resolveName(name) + " must be > 0");
     }
@@ -100,11 +101,13 @@ void SimNode::start_session() {
     const auto& name = tools.tool(static_cast<int>(k)).name;
     // Poses come from outside: drop the scene's own trajectory (it is for mps_run).
     session_->world().tools.clear_timeline(static_cast<int>(k));
-    tools_[k].wrench_pub = nh_.advertise<geometry_msgs::WrenchStamped>("tools/" + name + "/wrench", 10);
+    tools_[k].wrench_pub =
+        nh_.advertise<geometry_msgs::WrenchStamped>("tools/" + name + "/wrench", 10);
     if (pose_source_ == "topic") {
       tools_[k].pose_sub = nh_.subscribe<geometry_msgs::PoseStamped>(
-          "tools/" + name + "/pose", 100,
-          [this, k](const geometry_msgs::PoseStampedConstPtr& m) { on_pose(static_cast<int>(k), m); });
+          "tools/" + name + "/pose", 100, [this, k](const geometry_msgs::PoseStampedConstPtr& m) {
+            on_pose(static_cast<int>(k), m);
+          });
     }
   }
   have_origin_ = false;
@@ -333,8 +336,8 @@ void SimNode::on_status_timer(const ros::WallTimerEvent&) {
     return n;
   }();
   s.fluid_particles = world.count(mps::ParticleKind::Fluid);
-  s.wall_particles = world.count(mps::ParticleKind::Wall) + world.count(mps::ParticleKind::Dummy) -
-                     tool_particles;
+  s.wall_particles =
+      world.count(mps::ParticleKind::Wall) + world.count(mps::ParticleKind::Dummy) - tool_particles;
   s.tool_particles = tool_particles;
   s.rollbacks = total_rollbacks_;
   s.events = session_->stepper().events().all().size();

@@ -13,14 +13,18 @@ ParamReader::ParamReader(YAML::Node node, std::string file, std::string path,
       path_(std::move(path)),
       overridden_(std::move(overridden)) {
   if (!node_.IsMap()) {
-    throw SceneError(file_ + ":" + std::to_string(line()) + ": " + (path_.empty() ? "scene" : path_) +
-                     ": expected a mapping of keys");
+    throw SceneError(file_ + ":" + std::to_string(line()) + ": " +
+                     (path_.empty() ? "scene" : path_) + ": expected a mapping of keys");
   }
 }
 
-int ParamReader::line() const { return node_.Mark().line + 1; }
+int ParamReader::line() const {
+  return node_.Mark().line + 1;
+}
 
-bool ParamReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool ParamReader::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
 std::string ParamReader::where(const std::string& key) const {
   int ln = line();
@@ -38,16 +42,15 @@ void ParamReader::fail(const std::string& key, const std::string& what) const {
 void ParamReader::expect_keys(std::initializer_list<const char*> allowed) const {
   for (const auto& kv : node_) {
     const auto key = kv.first.as<std::string>();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return key == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known) {
       std::ostringstream list;
       for (const char* a : allowed) list << (list.tellp() > 0 ? ", " : "") << a;
       const int ln = kv.first.Mark().line + 1;
       throw SceneError(file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) +
                        ": " + (path_.empty() ? key : path_ + "." + key) +
-                       ": unknown key (expected one of: " +
-                       list.str() + ")");
+                       ": unknown key (expected one of: " + list.str() + ")");
     }
   }
 }

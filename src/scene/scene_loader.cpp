@@ -52,7 +52,8 @@ std::string apply_override(YAML::Node root, const std::string& file,
       if (idx >= cur.size()) throw SceneError(file + ": --set " + path + ": no item " + parts[k]);
       next = cur[idx];
     } else {
-      if (!cur[parts[k]]) cur[parts[k]] = YAML::Node(YAML::NodeType::Map);  // e.g. --set collision.enabled=false
+      if (!cur[parts[k]])
+        cur[parts[k]] = YAML::Node(YAML::NodeType::Map);  // e.g. --set collision.enabled=false
       next = cur[parts[k]];
     }
     chain.push_back(next);
@@ -197,7 +198,8 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
       p.fail("behaviour",
              "unknown behaviour '" + b + "' (expected fluid, fixed_wall or kinematic_tool)");
     }
-    m.density = m.behaviour == Behaviour::Fluid ? p.positive("density") : p.positive("density", 1000.0);
+    m.density =
+        m.behaviour == Behaviour::Fluid ? p.positive("density") : p.positive("density", 1000.0);
     m.viscosity = p.number("viscosity", 0.0);
     if (m.viscosity < 0.0) p.fail("viscosity", "must be >= 0");
     m.wall_velocity = p.vector("wall_velocity", dim, Vec3::Zero());
@@ -230,8 +232,9 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
     bool ok = s.size() == 2 && (s[0] == '+' || s[0] == '-');
     const int axis = ok ? s[1] - 'x' : -1;
     ok = ok && axis >= 0 && axis < dim;
-    if (!ok) p.fail("open", "unknown face '" + s + "' (expected -x, +x, -y, +y" +
-                                (dim == 3 ? ", -z, +z)" : ")"));
+    if (!ok)
+      p.fail("open",
+             "unknown face '" + s + "' (expected -x, +x, -y, +y" + (dim == 3 ? ", -z, +z)" : ")"));
     open[2 * axis + (s[0] == '+' ? 1 : 0)] = true;
   }
   return open;
@@ -273,7 +276,8 @@ BodySpec read_body(const ParamReader& p, const World& w) {
   if (b.material < 0) p.fail("material", "unknown material '" + mat + "'");
   b.wall = w.materials[b.material].behaviour == Behaviour::FixedWall;
   if (w.materials[b.material].behaviour == Behaviour::KinematicTool) {
-    p.fail("material", "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
+    p.fail("material",
+           "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
   }
   bool tube = false;
   b.shape = read_shape(p, d, tube);
@@ -309,8 +313,7 @@ struct LatticeHash {
 
 // Lattice points sit at (i + 1/2) l0, so a box [0, L] holds L / l0 particles per axis and its
 // walls start half a spacing outside. Points already taken by an earlier body are skipped.
-void fill_body(const BodySpec& b, World& w,
-               std::unordered_set<LatticeKey, LatticeHash>& taken) {
+void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, LatticeHash>& taken) {
   const double l0 = w.spacing;
   const int d = w.dimension();
   std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
@@ -341,8 +344,7 @@ void fill_body(const BodySpec& b, World& w,
         }
         if (!taken.insert({i, j, k}).second) continue;
         const Index idx = w.particles.add(x, kind, b.material);
-        w.particles.velocity[idx] =
-            b.wall ? w.materials[b.material].wall_velocity : b.velocity;
+        w.particles.velocity[idx] = b.wall ? w.materials[b.material].wall_velocity : b.velocity;
         if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = sd;
       }
     }
@@ -366,7 +368,6 @@ double available_memory_bytes() {
   return 8.0 * (1ULL << 30);
 }
 
-
 // ---- tools ------------------------------------------------------------------------------------
 
 Pose read_pose(const ParamReader& p, int d) {
@@ -378,8 +379,8 @@ Pose read_pose(const ParamReader& p, int d) {
   } else if (p.has("orientation")) {
     const YAML::Node q = p.node()["orientation"];
     if (!q.IsSequence() || q.size() != 4) p.fail("orientation", "expected [x, y, z, w]");
-    pose.orientation = Eigen::Quaterniond(q[3].as<double>(), q[0].as<double>(),
-                                          q[1].as<double>(), q[2].as<double>());
+    pose.orientation = Eigen::Quaterniond(q[3].as<double>(), q[0].as<double>(), q[1].as<double>(),
+                                          q[2].as<double>());
     if (pose.orientation.norm() < 1e-9) p.fail("orientation", "zero quaternion");
     pose.orientation.normalize();
   }
@@ -444,7 +445,9 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   std::vector<ParticleKind> kinds;
   std::vector<double> depths;  // distance below the tool's surface
   const double eps = 1e-9 * l0;
-  const auto k0 = [&](int a) { return static_cast<std::int64_t>(std::floor(lo[a] / l0 - 0.5)) - 1; };
+  const auto k0 = [&](int a) {
+    return static_cast<std::int64_t>(std::floor(lo[a] / l0 - 0.5)) - 1;
+  };
   const auto k1 = [&](int a) { return static_cast<std::int64_t>(std::ceil(hi[a] / l0 - 0.5)) + 1; };
   for (std::int64_t k = d == 3 ? k0(2) : 0; k <= (d == 3 ? k1(2) : 0); ++k) {
     for (std::int64_t j = k0(1); j <= k1(1); ++j) {
@@ -477,7 +480,8 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   const int index = w.tools.add_tool(w, tool, points, kinds);
   {
     auto& depth = w.particles.scalar_field(kWallDistance);
-    for (std::size_t n = 0; n < depths.size(); ++n) depth[depth.size() - depths.size() + n] = depths[n];
+    for (std::size_t n = 0; n < depths.size(); ++n)
+      depth[depth.size() - depths.size() + n] = depths[n];
   }
   double last = -1e300;
   for (const auto& kp : p.sequence("trajectory")) {
@@ -559,7 +563,8 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     if (dp.has("periodic")) {
       for (const auto& a : dp.node()["periodic"]) {
         const std::string s = a.as<std::string>();
-        if (s.size() != 1 || s[0] < 'x' || s[0] >= 'x' + d) dp.fail("periodic", "unknown axis " + s);
+        if (s.size() != 1 || s[0] < 'x' || s[0] >= 'x' + d)
+          dp.fail("periodic", "unknown axis " + s);
         w.domain.periodic[s[0] - 'x'] = true;
       }
     }
@@ -610,7 +615,8 @@ YAML::Node parse(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
 }
 

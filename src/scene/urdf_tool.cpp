@@ -13,10 +13,12 @@ std::unique_ptr<Shape> urdf_link_shape(const std::string& urdf_xml, const std::s
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) throw SceneError(source + ": not a valid URDF (urdfdom could not parse it)");
   const urdf::LinkConstSharedPtr link = model->getLink(link_name);
-  if (!link) throw SceneError(source + ": no link '" + link_name + "' in robot '" + model->getName() + "'");
+  if (!link)
+    throw SceneError(source + ": no link '" + link_name + "' in robot '" + model->getName() + "'");
   std::vector<urdf::CollisionSharedPtr> collisions = link->collision_array;
   if (collisions.empty() && link->collision) collisions.push_back(link->collision);
-  if (collisions.empty()) throw SceneError(source + ": link '" + link_name + "' has no collision shape");
+  if (collisions.empty())
+    throw SceneError(source + ": link '" + link_name + "' has no collision shape");
   std::vector<std::unique_ptr<Shape>> parts;
   for (const auto& c : collisions) {
     if (!c->geometry) continue;
@@ -51,7 +53,8 @@ std::unique_ptr<Shape> urdf_link_shape(const std::string& urdf_xml, const std::s
                                                   Vec3(o.position.x, o.position.y, o.position.z),
                                                   Eigen::Quaterniond(qw, qx, qy, qz)));
   }
-  if (parts.empty()) throw SceneError(source + ": link '" + link_name + "' has no collision geometry");
+  if (parts.empty())
+    throw SceneError(source + ": link '" + link_name + "' has no collision geometry");
   return std::make_unique<UnionShape>(std::move(parts));
 }
 

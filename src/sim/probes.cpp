@@ -17,8 +17,8 @@ int axis_of(const ParamReader& p, int dimension) {
   for (int k = 0; k < dimension; ++k) {
     if (a == kAxes[k]) return k;
   }
-  p.fail("axis", "expected " + std::string(dimension == 2 ? "x or y" : "x, y or z") + " (got '" +
-                     a + "')");
+  p.fail("axis",
+         "expected " + std::string(dimension == 2 ? "x or y" : "x, y or z") + " (got '" + a + "')");
 }
 
 Index material_of(const ParamReader& p, const World& w, bool required) {

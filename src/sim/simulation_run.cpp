@@ -106,8 +106,8 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
   if (files) {
     CsvWriter events(options_.out_dir + "/events.csv", {"sequence", "time", "type", "message"});
     for (const auto& e : stepper.events().all()) {
-      events.row_text({std::to_string(e.sequence), std::to_string(e.time), e.type,
-                       "\"" + e.message + "\""});
+      events.row_text(
+          {std::to_string(e.sequence), std::to_string(e.time), e.type, "\"" + e.message + "\""});
     }
     write_summary(s);
   }
@@ -118,8 +118,7 @@ void SimulationRun::write_summary(const RunSummary& s) const {
   std::ofstream out(options_.out_dir + "/summary.yaml");
   out << "scene: " << scene_.name << "\n"
       << "file: " << scene_.file << "\n"
-      << "particles: {fluid: " << s.fluid << ", wall: " << s.wall << ", dummy: " << s.dummy
-      << "}\n"
+      << "particles: {fluid: " << s.fluid << ", wall: " << s.wall << ", dummy: " << s.dummy << "}\n"
       << "steps: " << s.steps << "\n"
       << "sim_time_s: " << s.sim_time << "\n"
       << "wall_time_s: " << s.wall_time << "\n"

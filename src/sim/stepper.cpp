@@ -113,8 +113,8 @@ void Stepper::remove_escaped(StepReport& report) {
   p.keep_only(keep);
   report.particles_left += gone;
   events_.emit(world_.time, "particles_left_domain",
-               std::to_string(gone) + " fluid particle(s) left the domain and were removed",
-               where, static_cast<double>(gone));
+               std::to_string(gone) + " fluid particle(s) left the domain and were removed", where,
+               static_cast<double>(gone));
 }
 
 bool Stepper::advance(double dt, StepReport& report) {
@@ -330,8 +330,8 @@ bool Stepper::state_is_sane(double dt, StepReport& report) const {
   bool finite = true;
 #pragma omp parallel for reduction(max : umax) reduction(&& : finite)
   for (Index i = 0; i < n; ++i) {
-    const bool ok = p.position[i].allFinite() && p.velocity[i].allFinite() &&
-                    std::isfinite(p.pressure[i]);
+    const bool ok =
+        p.position[i].allFinite() && p.velocity[i].allFinite() && std::isfinite(p.pressure[i]);
     finite = finite && ok;
     if (ok && moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
   }

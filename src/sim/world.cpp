@@ -6,9 +6,12 @@ namespace mps {
 
 const char* behaviour_name(Behaviour b) {
   switch (b) {
-    case Behaviour::Fluid: return "fluid";
-    case Behaviour::FixedWall: return "fixed_wall";
-    case Behaviour::KinematicTool: return "kinematic_tool";
+    case Behaviour::Fluid:
+      return "fluid";
+    case Behaviour::FixedWall:
+      return "fixed_wall";
+    case Behaviour::KinematicTool:
+      return "kinematic_tool";
   }
   return "?";
 }
@@ -20,11 +23,12 @@ Index World::material_index(const std::string& name) const {
   return -1;
 }
 
-void World::update_reference_density() { reference = reference_density(dimension(), spacing, radii); }
+void World::update_reference_density() {
+  reference = reference_density(dimension(), spacing, radii);
+}
 
 std::size_t World::count(ParticleKind k) const {
-  return static_cast<std::size_t>(
-      std::count(particles.kind.begin(), particles.kind.end(), k));
+  return static_cast<std::size_t>(std::count(particles.kind.begin(), particles.kind.end(), k));
 }
 
 }  // namespace mps

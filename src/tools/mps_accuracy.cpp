@@ -44,8 +44,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -55,6 +55,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes_dir.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/simulation_run.hpp"
 
@@ -74,7 +75,8 @@ std::string fmt(double x, const char* f = "%.6g") {
   return b;
 }
 
-// ---- dial settings --------------------------------------------------------------------------------
+// ---- dial settings
+// --------------------------------------------------------------------------------
 
 struct Setting {
   std::string dial, value;  // e.g. "spacing", "0.0125"
@@ -100,7 +102,9 @@ struct Setting {
   }
 };
 
-Setting baseline() { return Setting{}; }
+Setting baseline() {
+  return Setting{};
+}
 
 // The table of dial settings. A new dial is a new block here (and, if it needs a scene key
 // that Setting doesn't know, a field in Setting and a line in Setting::overrides()).
@@ -217,7 +221,8 @@ std::size_t column(const Simulated& s, const std::string& name) {
   return static_cast<std::size_t>(it - s.columns.begin());
 }
 
-// ---- problems -----------------------------------------------------------------------------------------
+// ---- problems
+// -----------------------------------------------------------------------------------------
 
 struct Outcome {
   double error = kNaN;
@@ -278,7 +283,8 @@ struct Series {
 };
 
 constexpr double kDamDuration = 0.3;
-const std::string kFrontProbe = "probes=[{type: max_coordinate, name: front_x, material: water, axis: x}]";
+const std::string kFrontProbe =
+    "probes=[{type: max_coordinate, name: front_x, material: water, axis: x}]";
 
 // The front probe gives the largest particle centre; a particle stands for a cell of width l0,
 // so the water ends l0/2 further (x(0) = 0.25 m = a at every spacing). Without this the spacing
@@ -309,7 +315,8 @@ const Series& dam_reference(Context& ctx) {
   ov.push_back(kFrontProbe);
   ov.push_back("output.probe_every=1");
   // The cache stores the front with the l0/2 of dam_front included.
-  std::string key = "# reference front (max x + l0/2): dam_break_2d.yaml duration " + fmt(kDamDuration);
+  std::string key =
+      "# reference front (max x + l0/2): dam_break_2d.yaml duration " + fmt(kDamDuration);
   for (const auto& s : ov) key += " --set " + s;
   const std::string path = ctx.out_dir + "/reference_dam_break_2d_l0_0.00625.csv";
   {
@@ -341,7 +348,8 @@ const Series& dam_reference(Context& ctx) {
   std::fprintf(stderr, "%.1f s, %ld particles\n", since(t0), s.particles);
   std::ofstream out(path);
   out << key << "\ntime,front_x\n";
-  for (std::size_t k = 0; k < ref.t.size(); ++k) out << fmt(ref.t[k], "%.9g") << "," << fmt(ref.x[k], "%.9g") << "\n";
+  for (std::size_t k = 0; k < ref.t.size(); ++k)
+    out << fmt(ref.t[k], "%.9g") << "," << fmt(ref.x[k], "%.9g") << "\n";
   ready = true;
   return ref;
 }
@@ -353,8 +361,9 @@ Outcome dam_break_2d(const Setting& setting, Context& ctx) {
   ov.push_back("output.probe_every=1");
   const Simulated s = simulate(ctx, ctx.scenes_dir + "/dam_break_2d.yaml", ov, kDamDuration);
   Outcome o = finish(s, kDamDuration);
-  o.reference = "converged run l0=0.00625 (dt " + fmt(dam_reference_setting().dt) +
-                " s); RMS of front x(t) - x_ref(t) in m over t in [0, 0.3] s; front = max x of water + l0/2";
+  o.reference =
+      "converged run l0=0.00625 (dt " + fmt(dam_reference_setting().dt) +
+      " s); RMS of front x(t) - x_ref(t) in m over t in [0, 0.3] s; front = max x of water + l0/2";
   const Series f = dam_front(s, setting.spacing);
   double sum = 0.0;
   long n = 0;
@@ -379,23 +388,9 @@ std::vector<Problem> problems() {
   return {{"hydrostatic_2d", u, &hydrostatic_2d}, {"dam_break_2d", u, &dam_break_2d}};
 }
 
-// ---- main -------------------------------------------------------------------------------------------
+// ---- main
+// -------------------------------------------------------------------------------------------
 
-std::string find_scenes_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  std::vector<fs::path> candidates{"config/scenes"};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path().parent_path() / "config/scenes");
-    candidates.push_back(exe.parent_path().parent_path().parent_path() / "share/mps_sim/config/scenes");
-  }
-  candidates.push_back(fs::path(__FILE__).parent_path().parent_path().parent_path() / "config/scenes");
-  for (const auto& c : candidates) {
-    if (fs::exists(c / "dam_break_2d.yaml")) return c.string();
-  }
-  return "config/scenes";
-}
 
 std::string csv_text(std::string s) {
   std::replace(s.begin(), s.end(), '"', '\'');
@@ -445,8 +440,8 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     const std::string what = e.what();  // std::stoi throws with just its name
-    std::cerr << "mps_accuracy: " << (what.rfind("sto", 0) == 0 ? "bad number in the arguments" : what)
-              << "\n";
+    std::cerr << "mps_accuracy: "
+              << (what.rfind("sto", 0) == 0 ? "bad number in the arguments" : what) << "\n";
     usage();
     return 2;
   }
@@ -473,7 +468,7 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
 
-  Context ctx{find_scenes_dir(scenes_given), out_dir};
+  Context ctx{mps_tools::find_scenes_dir(scenes_given), out_dir};
   try {
     fs::create_directories(out_dir);
   } catch (const std::exception& e) {
@@ -494,8 +489,8 @@ int main(int argc, char** argv) {
                ctx.scenes_dir.c_str());
   const auto t_all = Clock::now();
   int failures = 0;
-  std::printf("%-15s %-9s %-28s %12s %12s %9s\n", "problem", "dial", "value", "error",
-              "wall/sim-s", "particles");
+  std::printf("%-15s %-9s %-28s %12s %12s %9s\n", "problem", "dial", "value", "error", "wall/sim-s",
+              "particles");
   for (const auto& problem : all_problems) {
     if (!only.empty() && std::find(only.begin(), only.end(), problem.name) == only.end()) continue;
     std::map<std::string, Outcome> done;  // settings shared between dials run once
@@ -523,8 +518,8 @@ int main(int argc, char** argv) {
           << "," << o.particles << "," << fmt(o.cpu_per_sim_second) << "," << csv_text(o.status)
           << "\n";
       csv.flush();
-      std::printf("%-15s %-9s %-28s %12.4g %12.4g %9ld %s\n", problem.name.c_str(),
-                  s.dial.c_str(), s.value.c_str(), o.error, o.wall_per_sim_second, o.particles,
+      std::printf("%-15s %-9s %-28s %12.4g %12.4g %9ld %s\n", problem.name.c_str(), s.dial.c_str(),
+                  s.value.c_str(), o.error, o.wall_per_sim_second, o.particles,
                   o.status == "ok" ? "" : o.status.c_str());
       std::fflush(stdout);
     }

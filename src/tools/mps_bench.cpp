@@ -56,6 +56,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes_dir.hpp"
 #include "mps_sim/io/vtu_writer.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/stepper.hpp"
@@ -71,7 +72,7 @@ double since(Clock::time_point t0) {
 // ---- options ------------------------------------------------------------------------------------
 
 struct CaseSpec {
-  std::string scene;  // path
+  std::string scene;     // path
   double spacing = 0.0;  // 0: the scene's own
 };
 
@@ -90,12 +91,14 @@ struct Options {
 
 void usage() {
   std::cerr
-      << "usage: mps_bench [--quick] [--scene FILE]... [--sizes L0,L0,...] [--steps N | --seconds S]\n"
+      << "usage: mps_bench [--quick] [--scene FILE]... [--sizes L0,L0,...] [--steps N | --seconds "
+         "S]\n"
          "                 [--warmup N] [--set key=value]... [--csv FILE] [--scenes-dir DIR] "
          "[--threads N] [--no-fork]\n"
          "  default: dam_break_2d (l0 0.025, 0.0125, 0.00625) and hydrostatic_3d (l0 0.05,\n"
          "  0.0375, 0.025), ~10 s timed per case; --quick: two smaller sizes each, ~3 s per case.\n"
-         "  --sizes applies to every scene; --steps fixes the timed step count instead of --seconds.\n";
+         "  --sizes applies to every scene; --steps fixes the timed step count instead of "
+         "--seconds.\n";
 }
 
 std::vector<double> parse_list(const std::string& s) {
@@ -112,7 +115,8 @@ std::vector<double> parse_list(const std::string& s) {
       used = 0;
     }
     if (used != item.size() || !(x > 0)) {
-      throw std::invalid_argument("--sizes: bad spacing '" + item + "' (expected e.g. 0.025,0.0125)");
+      throw std::invalid_argument("--sizes: bad spacing '" + item +
+                                  "' (expected e.g. 0.025,0.0125)");
     }
     v.push_back(x);
   }
@@ -172,25 +176,9 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
   return true;
 }
 
-// The scenes directory: --scenes-dir, else config/scenes under the working directory, next to the
-// executable's parent (build tree), in the install share dir, or in the source tree.
-std::string find_scenes_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  std::vector<fs::path> candidates{"config/scenes"};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path().parent_path() / "config/scenes");
-    candidates.push_back(exe.parent_path().parent_path().parent_path() / "share/mps_sim/config/scenes");
-  }
-  candidates.push_back(fs::path(__FILE__).parent_path().parent_path().parent_path() / "config/scenes");
-  for (const auto& c : candidates) {
-    if (fs::exists(c / "dam_break_2d.yaml")) return c.string();
-  }
-  return "config/scenes";
-}
 
-// ---- memory ---------------------------------------------------------------------------------------
+// ---- memory
+// ---------------------------------------------------------------------------------------
 
 // A field of /proc/self/status in bytes (VmRSS, VmHWM), 0 if unavailable.
 double proc_status_bytes(const char* key) {
@@ -205,7 +193,8 @@ double proc_status_bytes(const char* key) {
   return 0.0;
 }
 
-// ---- one case ---------------------------------------------------------------------------------------
+// ---- one case
+// ---------------------------------------------------------------------------------------
 
 // Plain data, so a forked child can send it through a pipe as bytes.
 struct CaseResult {
@@ -219,9 +208,9 @@ struct CaseResult {
   double sim_time = 0;   // simulated s of the timed steps
   double step_wall = 0;  // s in Stepper::step over the timed steps
   double neighbors = 0, explicit_terms = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0;
-  double output = 0;            // amortised output time over the timed steps (s)
-  double frame_time = 0;        // one VTU frame (s)
-  double probe_time = 0;        // one probe sampling (s)
+  double output = 0;      // amortised output time over the timed steps (s)
+  double frame_time = 0;  // one VTU frame (s)
+  double probe_time = 0;  // one probe sampling (s)
   int max_iterations = 0;
   int rollbacks = 0;
   double rss_before = 0, rss_loaded = 0, hwm_end = 0, estimated_bytes = 0;
@@ -383,7 +372,8 @@ CaseResult run_isolated(const CaseSpec& spec, const Options& o, double target,
   return r;
 }
 
-// ---- table ------------------------------------------------------------------------------------------
+// ---- table
+// ------------------------------------------------------------------------------------------
 
 struct Derived {
   double wall, steps_per_s, psteps_per_s, rtf, other;
@@ -401,8 +391,8 @@ Derived derive(const CaseResult& r) {
   d.rtf = r.sim_time / d.wall;
   d.other = std::max(0.0, r.step_wall - (r.neighbors + r.explicit_terms + r.ppe_assembly +
                                          r.ppe_solve + r.correction));
-  const double parts[7] = {r.neighbors, r.explicit_terms, r.ppe_assembly, r.ppe_solve,
-                           r.correction, r.output, d.other};
+  const double parts[7] = {r.neighbors,  r.explicit_terms, r.ppe_assembly, r.ppe_solve,
+                           r.correction, r.output,         d.other};
   const double ps = double(r.particles) * r.steps;
   for (int k = 0; k < 7; ++k) {
     d.pct[k] = 100.0 * parts[k] / d.wall;
@@ -418,8 +408,8 @@ Derived derive(const CaseResult& r) {
 
 void print_tables(const std::vector<CaseResult>& results) {
   std::printf("\n%-15s %8s %7s %6s %8s %9s %9s %10s %8s %7s %8s %8s %8s %8s\n", "scene", "l0",
-              "parts", "fluid", "steps", "dt", "steps/s", "p-steps/s", "RTF", "max_it",
-              "peakMiB", "B/p load", "B/p peak", "B/p est");
+              "parts", "fluid", "steps", "dt", "steps/s", "p-steps/s", "RTF", "max_it", "peakMiB",
+              "B/p load", "B/p peak", "B/p est");
   for (const auto& r : results) {
     if (!r.ok) {
       std::printf("%-15s %8.5g FAILED: %s\n", r.scene[0] ? r.scene : "?", r.spacing, r.error);
@@ -473,13 +463,13 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
     }
     const Derived d = derive(r);
     out << r.scene << "," << r.dimension << "," << r.spacing << "," << r.dt << "," << r.particles
-        << "," << r.fluid << "," << r.steps << "," << threads << "," << r.sim_time << ","
-        << d.wall << "," << d.steps_per_s << "," << d.psteps_per_s << "," << d.rtf << ","
-        << r.max_iterations << "," << r.rollbacks;
+        << "," << r.fluid << "," << r.steps << "," << threads << "," << r.sim_time << "," << d.wall
+        << "," << d.steps_per_s << "," << d.psteps_per_s << "," << d.rtf << "," << r.max_iterations
+        << "," << r.rollbacks;
     for (double p : d.pct) out << "," << p;
     for (double u : d.us) out << "," << u;
-    out << "," << d.us_total << "," << r.frame_time << "," << d.peak_mb << "," << d.bpp_load
-        << "," << d.bpp_peak << "," << d.bpp_est << ",ok\n";
+    out << "," << d.us_total << "," << r.frame_time << "," << d.peak_mb << "," << d.bpp_load << ","
+        << d.bpp_peak << "," << d.bpp_est << ",ok\n";
   }
 }
 
@@ -493,15 +483,17 @@ int main(int argc, char** argv) {
     usage();
     return 2;
   }
-  const std::string dir = find_scenes_dir(o.scenes_dir);
+  const std::string dir = mps_tools::find_scenes_dir(o.scenes_dir);
   std::vector<CaseSpec> cases;
   if (o.scenes.empty()) {
-    const std::vector<double> dam = o.quick ? std::vector<double>{0.025, 0.0125}
-                                            : std::vector<double>{0.025, 0.0125, 0.00625};
-    const std::vector<double> tank = o.quick ? std::vector<double>{0.05, 0.0375}
-                                             : std::vector<double>{0.05, 0.0375, 0.025};
-    for (double l0 : o.sizes.empty() ? dam : o.sizes) cases.push_back({dir + "/dam_break_2d.yaml", l0});
-    for (double l0 : o.sizes.empty() ? tank : o.sizes) cases.push_back({dir + "/hydrostatic_3d.yaml", l0});
+    const std::vector<double> dam =
+        o.quick ? std::vector<double>{0.025, 0.0125} : std::vector<double>{0.025, 0.0125, 0.00625};
+    const std::vector<double> tank =
+        o.quick ? std::vector<double>{0.05, 0.0375} : std::vector<double>{0.05, 0.0375, 0.025};
+    for (double l0 : o.sizes.empty() ? dam : o.sizes)
+      cases.push_back({dir + "/dam_break_2d.yaml", l0});
+    for (double l0 : o.sizes.empty() ? tank : o.sizes)
+      cases.push_back({dir + "/hydrostatic_3d.yaml", l0});
   } else {
     for (const auto& s : o.scenes) {
       if (o.sizes.empty()) {
@@ -519,13 +511,14 @@ int main(int argc, char** argv) {
   const char* tmp = mkdtemp(tmpl);
   const std::string tmp_dir = tmp ? tmp : "/tmp";
 
-  std::printf("mps_bench: %zu cases, %d OpenMP threads, %s per case, %d warm-up steps, "
-              "load average %s (%u CPUs)\n",
-              cases.size(), threads,
-              o.steps > 0 ? (std::to_string(o.steps) + " timed steps").c_str()
-                          : ("~" + fmt(target, "%.3g") + " s timed").c_str(),
-              std::max(1, o.warmup), load_average().c_str(),
-              static_cast<unsigned>(sysconf(_SC_NPROCESSORS_ONLN)));
+  std::printf(
+      "mps_bench: %zu cases, %d OpenMP threads, %s per case, %d warm-up steps, "
+      "load average %s (%u CPUs)\n",
+      cases.size(), threads,
+      o.steps > 0 ? (std::to_string(o.steps) + " timed steps").c_str()
+                  : ("~" + fmt(target, "%.3g") + " s timed").c_str(),
+      std::max(1, o.warmup), load_average().c_str(),
+      static_cast<unsigned>(sysconf(_SC_NPROCESSORS_ONLN)));
   {
     // libgomp's default barrier spins; with more runnable threads than cores (a shared
     // machine) a spinning thread burns the time slice of the one it waits for, and small scenes
@@ -535,8 +528,9 @@ int main(int argc, char** argv) {
     in >> load;
     const char* policy = std::getenv("OMP_WAIT_POLICY");
     if (threads > 1 && !policy && load > 0.5 * double(sysconf(_SC_NPROCESSORS_ONLN))) {
-      std::printf("note: the machine is busy and OMP_WAIT_POLICY is unset: spinning OpenMP "
-                  "barriers may dominate; compare with OMP_WAIT_POLICY=passive or --threads 1\n");
+      std::printf(
+          "note: the machine is busy and OMP_WAIT_POLICY is unset: spinning OpenMP "
+          "barriers may dominate; compare with OMP_WAIT_POLICY=passive or --threads 1\n");
     }
   }
   std::fflush(stdout);

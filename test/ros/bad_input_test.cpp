@@ -25,8 +25,8 @@ constexpr double kX = 0.15, kY = 0.20;
 constexpr double kMaxSpeed = 2.0;  // tools[probe].max_speed in tool_press_2d.yaml
 
 struct ToolCloud {
-  double t;      // stamp - T0
-  float min_y;   // lowest tool particle (0.005 m above the tip)
+  double t;     // stamp - T0
+  float min_y;  // lowest tool particle (0.005 m above the tip)
   bool finite;
 };
 
@@ -121,10 +121,13 @@ TEST_F(BadInput, NodeSurvivesAndSaysWhy) {
   client_.publish(0.20 - 1.5, kX, kY);
   EXPECT_TRUE(client_.wait_for_warning("time jumped back")) << last_warning();
   for (double t : {-1.28, -1.26}) good(t);
-  EXPECT_TRUE(client_.wait_for([&] {
-    return !client_.statuses().empty() &&
-           client_.statuses().back().sim_time >= sim_before + 0.04 - 1e-9;
-  }, 10.0)) << "sim time did not go on after the jump back";
+  EXPECT_TRUE(client_.wait_for(
+      [&] {
+        return !client_.statuses().empty() &&
+               client_.statuses().back().sim_time >= sim_before + 0.04 - 1e-9;
+      },
+      10.0))
+      << "sim time did not go on after the jump back";
   expect_alive("a jump back in time");
   std::printf("final sim time %.4f s, last warning: %s\n", client_.statuses().back().sim_time,
               last_warning().c_str());
@@ -154,7 +157,8 @@ TEST(BadConfiguration, MissingSceneFileExitsNonZeroNamingIt) {
 TEST(BadConfiguration, BadModeAndMissingSceneParameterExitNonZero) {
   std::string out;
   int rc = run_node("__name:=bad_mode _scene:=" MPS_SOURCE_DIR
-                    "/config/scenes/tool_press_2d.yaml _mode:=fast", out);
+                    "/config/scenes/tool_press_2d.yaml _mode:=fast",
+                    out);
   EXPECT_NE(rc, 0) << out;
   EXPECT_NE(rc, 124) << out;
   EXPECT_NE(out.find("/bad_mode/mode"), std::string::npos) << out;

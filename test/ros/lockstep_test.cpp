@@ -50,9 +50,11 @@ PressRun drive(NodeClient& client) {
     }
   }
   const double t_end = (kPoses - 1) / kRate;
-  EXPECT_TRUE(client.wait_for([&] {
-    return !client.statuses().empty() && client.statuses().back().sim_time >= t_end - 1e-9;
-  }, 10.0));
+  EXPECT_TRUE(client.wait_for(
+      [&] {
+        return !client.statuses().empty() && client.statuses().back().sim_time >= t_end - 1e-9;
+      },
+      10.0));
   if (!client.statuses().empty()) run.final_sim_time = client.statuses().back().sim_time;
   run.samples = client.samples();
   return run;
@@ -115,8 +117,10 @@ TEST_F(Lockstep, PressHoldRelease) {
   const double after = mean_fy(s, 1.3, 1.6, &peak_after);
   EXPECT_LT(std::abs(after), 0.5) << "mean force y after release";
   EXPECT_LT(peak_after, 2.0) << "force after release";
-  std::printf("mean fy: hold %.2f N/m (peak %.2f), after release %.3f (peak %.3f), before contact "
-              "peak %.3f\n", hold, peak_hold, after, peak_after, peak_before);
+  std::printf(
+      "mean fy: hold %.2f N/m (peak %.2f), after release %.3f (peak %.3f), before contact "
+      "peak %.3f\n",
+      hold, peak_hold, after, peak_after, peak_before);
 
   // Wrenches come in the probe frame: identity orientation, so torque is about z only (2D).
   for (const auto& x : s) {
@@ -137,9 +141,9 @@ TEST_F(Lockstep, ResetReplaysBitIdentically) {
   // poses go out at once, without waiting for a reconnection (a pose lost here would shift the
   // clock's anchor and every stamp after it).
   client_->statuses().clear();
-  ASSERT_TRUE(client_->wait_for([&] {
-    return !client_->statuses().empty() && client_->statuses().back().sim_time == 0.0;
-  }, 10.0));
+  ASSERT_TRUE(client_->wait_for(
+      [&] { return !client_->statuses().empty() && client_->statuses().back().sim_time == 0.0; },
+      10.0));
 
   const PressRun second = drive(*client_);
   ASSERT_FALSE(HasFailure());

@@ -17,15 +17,19 @@
 namespace mps_test {
 
 // Stamps of the test trajectories: T0 + t (T0 as in scripts/make_trajectory_bags.py).
-inline ros::Time stamp_at(double t) { return ros::Time(100.0) + ros::Duration(t); }
+inline ros::Time stamp_at(double t) {
+  return ros::Time(100.0) + ros::Duration(t);
+}
 
 // Probe trajectory of the tool_press_2d bags: approach 0.20 -> 0.16 (0-0.3 s), press -> 0.08
 // (0.3-0.7 s), hold (0.7-1.0 s), release -> 0.20 (1.0-1.4 s), rest (1.4-1.6 s).
 inline double press_y(double t) {
-  const double keys[][2] = {{0.0, 0.20}, {0.3, 0.16}, {0.7, 0.08}, {1.0, 0.08}, {1.4, 0.20}, {1.6, 0.20}};
+  const double keys[][2] = {{0.0, 0.20}, {0.3, 0.16}, {0.7, 0.08},
+                            {1.0, 0.08}, {1.4, 0.20}, {1.6, 0.20}};
   for (int k = 0; k + 1 < 6; ++k) {
     if (t <= keys[k + 1][0] + 1e-12) {
-      const double s = std::max(0.0, std::min(1.0, (t - keys[k][0]) / (keys[k + 1][0] - keys[k][0])));
+      const double s =
+          std::max(0.0, std::min(1.0, (t - keys[k][0]) / (keys[k + 1][0] - keys[k][0])));
       return keys[k][1] + s * (keys[k + 1][1] - keys[k][1]);
     }
   }
@@ -58,14 +62,16 @@ class NodeClient {
   // Waits until the node subscribes to the poses, publishes wrenches to us and sends status.
   bool connect(double timeout = 60.0) {
     statuses_.clear();
-    return wait_for([&] {
-      return pose_pub_.getNumSubscribers() > 0 && wrench_sub_.getNumPublishers() > 0 &&
-             !statuses_.empty();
-    }, timeout);
+    return wait_for(
+        [&] {
+          return pose_pub_.getNumSubscribers() > 0 && wrench_sub_.getNumPublishers() > 0 &&
+                 !statuses_.empty();
+        },
+        timeout);
   }
 
-  void publish(double t, double x, double y, const std::string& frame = "world",
-               double qw = 1.0, double qz = 0.0) {
+  void publish(double t, double x, double y, const std::string& frame = "world", double qw = 1.0,
+               double qz = 0.0) {
     geometry_msgs::PoseStamped m;
     m.header.stamp = stamp_at(t);
     m.header.frame_id = frame;
@@ -90,9 +96,12 @@ class NodeClient {
   // Waits for a status published after now whose last_warning contains what.
   bool wait_for_warning(const std::string& what, double timeout = 10.0) {
     statuses_.clear();
-    return wait_for([&] {
-      return !statuses_.empty() && statuses_.back().last_warning.find(what) != std::string::npos;
-    }, timeout);
+    return wait_for(
+        [&] {
+          return !statuses_.empty() &&
+                 statuses_.back().last_warning.find(what) != std::string::npos;
+        },
+        timeout);
   }
 
   // Waits for n status messages from now.

@@ -34,8 +34,8 @@
 
 #include <cmath>
 #include <iostream>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -103,7 +103,9 @@ struct Variant {
   std::vector<std::string> overrides;
 };
 
-std::ostream& operator<<(std::ostream& os, const Variant& v) { return os << v.name; }
+std::ostream& operator<<(std::ostream& os, const Variant& v) {
+  return os << v.name;
+}
 
 class DamBreakLargeStep : public ::testing::TestWithParam<Variant> {};
 

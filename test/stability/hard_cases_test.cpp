@@ -55,10 +55,10 @@ class DamBreakCourant : public ::testing::TestWithParam<double> {};
 TEST_P(DamBreakCourant, StaysBounded) {
   const auto registry = EffectRegistry::builtin();
   const double courant = GetParam();
-  Scene scene = load_scene(scene_file("dam_break_2d.yaml"), registry,
-                           {"time_step={mode: adaptive, max_dt: 0.005, courant: " +
-                                std::to_string(courant) + "}",
-                            "bodies[1].max=[1.0, 2.0]"});
+  Scene scene = load_scene(
+      scene_file("dam_break_2d.yaml"), registry,
+      {"time_step={mode: adaptive, max_dt: 0.005, courant: " + std::to_string(courant) + "}",
+       "bodies[1].max=[1.0, 2.0]"});
   const std::size_t n0 = scene.world->particles.size();
   RunOptions options;
   options.duration = 1.0;

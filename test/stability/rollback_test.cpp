@@ -25,7 +25,9 @@
 namespace mps {
 namespace {
 
-std::string dam_break() { return std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_2d.yaml"; }
+std::string dam_break() {
+  return std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_2d.yaml";
+}
 
 double front_x(const World& w) {
   double x = -1e300;
@@ -75,8 +77,8 @@ TEST(Rollback, ForcedRollbacksRecoverAndKeepThePhysics) {
   });
   std::cout << "[rollback] steps " << s.steps << " (plain run " << sp.steps << "), rollbacks "
             << s.rollbacks << " in " << rollback_steps << " steps, dt min " << min_dt
-            << ", max accepted Courant " << max_courant << ", front " << front_x(w)
-            << " m (plain " << front_x(*plain.world) << " m), max speed " << max_speed << "\n";
+            << ", max accepted Courant " << max_courant << ", front " << front_x(w) << " m (plain "
+            << front_x(*plain.world) << " m), max speed " << max_speed << "\n";
 
   ASSERT_TRUE(s.failure.empty()) << s.failure;
   EXPECT_TRUE(s.completed);
@@ -98,9 +100,9 @@ TEST(Rollback, ForcedRollbacksRecoverAndKeepThePhysics) {
 
 TEST(Rollback, UnrecoverableStepThrowsWithTheLastGoodState) {
   const auto registry = EffectRegistry::builtin();
-  Scene scene = load_scene(dam_break(), registry,
-                           {"time_step={mode: fixed, dt: 0.001}",
-                            "stability={max_courant: 0.05, max_rollbacks: 0}"});
+  Scene scene = load_scene(
+      dam_break(), registry,
+      {"time_step={mode: fixed, dt: 0.001}", "stability={max_courant: 0.05, max_rollbacks: 0}"});
   World& w = *scene.world;
   struct State {
     Vec3 x, u;

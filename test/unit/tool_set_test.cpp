@@ -98,10 +98,10 @@ TEST(UrdfTool, CollisionShapesBecomeOneShapeInTheLinkFrame) {
     <collision><origin xyz="0 0.1 0" rpy="0 0 0"/><geometry><box size="0.02 0.04 0.06"/></geometry></collision>
   </link></robot>)";
   const auto shape = urdf_link_shape(urdf, "tip", "test.urdf");
-  EXPECT_NEAR(shape->signed_distance(Vec3(0, 0, 0.01)), -0.005, 1e-12);   // sphere centre
-  EXPECT_LT(shape->signed_distance(Vec3(0.118, 0, 0)), 0.0);              // cylinder turned to x
-  EXPECT_GT(shape->signed_distance(Vec3(0.1, 0, 0.018)), 0.0);            // not along z any more
-  EXPECT_NEAR(shape->signed_distance(Vec3(0, 0.1, 0)), -0.01, 1e-12);     // box centre (half x)
+  EXPECT_NEAR(shape->signed_distance(Vec3(0, 0, 0.01)), -0.005, 1e-12);  // sphere centre
+  EXPECT_LT(shape->signed_distance(Vec3(0.118, 0, 0)), 0.0);             // cylinder turned to x
+  EXPECT_GT(shape->signed_distance(Vec3(0.1, 0, 0.018)), 0.0);           // not along z any more
+  EXPECT_NEAR(shape->signed_distance(Vec3(0, 0.1, 0)), -0.01, 1e-12);    // box centre (half x)
   EXPECT_GT(shape->signed_distance(Vec3(0.05, 0.05, 0.05)), 0.0);
 }
 

@@ -50,8 +50,8 @@ const std::vector<Point> kMartinMoyce225 = {
     {0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995}};
 
 struct Front {
-  std::vector<double> T, Z;  // Z(T), sampled every step
-  double arrival_time = -1.0;  // first t with Z >= 3.95
+  std::vector<double> T, Z;          // Z(T), sampled every step
+  double arrival_time = -1.0;        // first t with Z >= 3.95
   double at(double T_query) const {  // linear interpolation
     auto it = std::lower_bound(T.begin(), T.end(), T_query);
     if (it == T.begin()) return Z.front();
@@ -76,8 +76,8 @@ Front run_dam_break(const std::vector<std::string>& overrides) {
   const auto registry = EffectRegistry::builtin();
   std::vector<std::string> o = overrides;
   o.push_back("output.probe_every=1");
-  Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_2d.yaml",
-                           registry, o);
+  Scene scene =
+      load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_2d.yaml", registry, o);
   const double l0 = scene.world->spacing;
   RunOptions options;
   options.duration = 0.42;
@@ -85,7 +85,8 @@ Front run_dam_break(const std::vector<std::string>& overrides) {
   const RunSummary s = run.run();
   EXPECT_TRUE(s.completed) << s.failure;
   const auto& cols = run.probe_columns();
-  const auto kx = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "front_x") - cols.begin());
+  const auto kx =
+      static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "front_x") - cols.begin());
   EXPECT_LT(kx, cols.size()) << "the scene lost its front_x probe";
   Front f;
   for (const auto& row : run.probe_rows()) {

@@ -37,9 +37,9 @@ namespace {
 
 constexpr double kRho = 1000.0;
 constexpr double kG = 9.81;
-constexpr double kWaterHeight = 0.5;   // water body: box [0, 0.5] x [0, 0.5]
-constexpr double kWindowStart = 0.5;   // s, after the lattice rearrangement
-constexpr double kDuration = 2.0;      // s
+constexpr double kWaterHeight = 0.5;  // water body: box [0, 0.5] x [0, 0.5]
+constexpr double kWindowStart = 0.5;  // s, after the lattice rearrangement
+constexpr double kDuration = 2.0;     // s
 
 std::size_t column(const SimulationRun& run, const std::string& name) {
   const auto& c = run.probe_columns();
@@ -110,9 +110,9 @@ TEST(HydrostaticTank2D, TimeAveragedPressureIsRhoGH) {
     ASSERT_GT(n, 1000);
     const double mean = sum / n;
     const double exact = kRho * kG * g.depth();
-    std::cout << "[hydrostatic] depth " << g.depth() << " m: mean " << mean << " Pa, exact " << exact
-              << " Pa, error " << 100.0 * (mean / exact - 1.0) << " % (instantaneous " << lo
-              << " .. " << hi << " Pa, " << n << " samples)\n";
+    std::cout << "[hydrostatic] depth " << g.depth() << " m: mean " << mean << " Pa, exact "
+              << exact << " Pa, error " << 100.0 * (mean / exact - 1.0) << " % (instantaneous "
+              << lo << " .. " << hi << " Pa, " << n << " samples)\n";
     EXPECT_NEAR(mean / exact, 1.0, g.tolerance) << g.column;
   }
 

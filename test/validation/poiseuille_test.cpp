@@ -46,9 +46,9 @@ namespace mps {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kH = 0.01;      // half-width, m
-constexpr double kNu = 1e-3;     // m^2/s
-constexpr double kUmax = 0.02;   // m/s
+constexpr double kH = 0.01;                           // half-width, m
+constexpr double kNu = 1e-3;                          // m^2/s
+constexpr double kUmax = 0.02;                        // m/s
 constexpr double kG = kUmax * 2.0 * kNu / (kH * kH);  // 0.4 m/s^2
 // Effective no-slip position beyond y = +-h with no_slip: wall_velocity, in l0 (measured).
 constexpr double kWallOffset = 0.69;
@@ -85,8 +85,9 @@ std::string channel_scene(int rows_per_half_width, const std::string& no_slip) {
     << "  fluid: {behaviour: fluid, density: 1000.0, viscosity: " << kNu << "}\n"
     << "  plate: {behaviour: fixed_wall}\n"
     << "bodies:\n"
-    << "  - {name: fluid, material: fluid, shape: box, min: [0.0, " << -kH << "], max: ["
-    << length << ", " << kH << "]}\n"
+    << "  - {name: fluid, material: fluid, shape: box, min: [0.0, " << -kH << "], max: [" << length
+    << ", " << kH
+    << "]}\n"
     // A fixed_wall box puts its wall and dummy layers outside the box; open in x, it is two plates.
     << "  - {name: plates, material: plate, shape: box, min: [0.0, " << -kH << "], max: [" << length
     << ", " << kH << "], open: [-x, +x]}\n"
@@ -215,10 +216,10 @@ TEST(Poiseuille2D, WallVelocityNoSlipActsAboutHalfALayerOut) {
   const double e_transient_eff = max_error(r.transient, kH + kWallOffset * l0);
   const double e_steady_eff = max_error(r.steady, kH + kWallOffset * l0);
   const double curvature = curvature_ratio(r.steady);
-  std::cout << "[poiseuille wall_velocity] l0 = h/10: max error / u_max at t = "
-            << r.transient.time << " s: " << 100 * e_transient << " %, steady (t = "
-            << r.steady.time << " s): " << 100 * e_steady << " %; with the wall at h + "
-            << kWallOffset << " l0: " << 100 * e_transient_eff << " %, " << 100 * e_steady_eff
+  std::cout << "[poiseuille wall_velocity] l0 = h/10: max error / u_max at t = " << r.transient.time
+            << " s: " << 100 * e_transient << " %, steady (t = " << r.steady.time
+            << " s): " << 100 * e_steady << " %; with the wall at h + " << kWallOffset
+            << " l0: " << 100 * e_transient_eff << " %, " << 100 * e_steady_eff
             << " %; curvature ratio " << curvature << "\n";
   EXPECT_LT(e_transient, 0.09);
   EXPECT_LT(e_steady, 0.17);
@@ -232,9 +233,9 @@ TEST(Poiseuille2D, WallErrorShrinksWithSpacing) {
   for (const std::string no_slip : {"mirror", "wall_velocity"}) {
     const double coarse = max_error(run_channel(5, no_slip).steady, kH);
     const double fine = max_error(standard_run(no_slip).steady, kH);
-    std::cout << "[poiseuille " << no_slip << "] steady max error / u_max: l0 = h/5: "
-              << 100 * coarse << " %, l0 = h/10: " << 100 * fine << " %, ratio " << coarse / fine
-              << "\n";
+    std::cout << "[poiseuille " << no_slip
+              << "] steady max error / u_max: l0 = h/5: " << 100 * coarse
+              << " %, l0 = h/10: " << 100 * fine << " %, ratio " << coarse / fine << "\n";
     EXPECT_GT(coarse / fine, 1.6) << no_slip;
     if (no_slip == "wall_velocity") {
       EXPECT_LT(coarse / fine, 2.6) << "first order";

@@ -62,8 +62,8 @@ TEST(ToolWrench, SubmergedToolFeelsArchimedesBuoyancy) {
 
 TEST(ToolWrench, ZeroOutOfContact) {
   const auto registry = EffectRegistry::builtin();
-  Scene scene = load_scene_text(kScene, "buoyancy.yaml", registry,
-                                {"tools[0].pose.position=[0.15, 0.2]"});
+  Scene scene =
+      load_scene_text(kScene, "buoyancy.yaml", registry, {"tools[0].pose.position=[0.15, 0.2]"});
   RunOptions options;
   options.duration = 0.2;
   SimulationRun run(scene, options);

@@ -33,7 +33,8 @@ class MpsOperators {
   }
 
   // Eq. 19: <grad phi>_i = d/n0 sum_j (phi_j - phi_ref) r_ij / |r_ij|^2 w(r_ij).
-  // phi_ref = phi_i gives the chapter's form; phi_ref = min_j phi_j gives the common stabilised form.
+  // phi_ref = phi_i gives the chapter's form; phi_ref = min_j phi_j gives the common stabilised
+  // form.
   template <typename Pred = AllNeighbors>
   Vec3 gradient(Index i, const std::vector<double>& phi, double phi_ref, Pred use = {}) const {
     const auto& x = world_.particles.position;
@@ -67,7 +68,8 @@ class MpsOperators {
     return div * (d_ / world_.reference.n0_gradient);
   }
 
-  // Eq. 21: <lap phi>_i = 2d/(lambda n0) sum_j (phi_j - phi_i) w(r_ij). Works for scalars and vectors.
+  // Eq. 21: <lap phi>_i = 2d/(lambda n0) sum_j (phi_j - phi_i) w(r_ij). Works for scalars and
+  // vectors.
   template <typename T, typename Pred = AllNeighbors>
   T laplacian(Index i, const std::vector<T>& phi, Pred use = {}) const {
     const auto& x = world_.particles.position;

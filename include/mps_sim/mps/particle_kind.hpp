@@ -10,7 +10,11 @@ enum class ParticleKind : std::uint8_t {
   Dummy,  // behind walls: completes the number density, no pressure, no motion
 };
 
-inline bool in_pressure_equation(ParticleKind k) { return k != ParticleKind::Dummy; }
-inline bool moves_freely(ParticleKind k) { return k == ParticleKind::Fluid; }
+inline bool in_pressure_equation(ParticleKind k) {
+  return k != ParticleKind::Dummy;
+}
+inline bool moves_freely(ParticleKind k) {
+  return k == ParticleKind::Fluid;
+}
 
 }  // namespace mps

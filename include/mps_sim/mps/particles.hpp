@@ -21,7 +21,7 @@ class Particles {
   std::vector<double> pressure;
   std::vector<double> number_density;  // n_i, Eq. 18 (radius of the number density)
   std::vector<ParticleKind> kind;
-  std::vector<Index> material;          // index into World::materials
+  std::vector<Index> material;           // index into World::materials
   std::vector<std::uint8_t> on_surface;  // free-surface flag (n* < beta n0)
   std::vector<std::int64_t> id;          // stable id, survives reordering
 

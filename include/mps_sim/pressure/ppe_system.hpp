@@ -2,7 +2,8 @@
 // The pressure Poisson equation (Eq. 28) as a sparse linear system A p = b.
 // Rows are the fluid and wall particles not on the free surface. With the MPS Laplacian (Eq. 21),
 // divided by the density, the sign-flipped operator
-//   A_ij = -a w_ij / rho_ij (j != i),  A_ii = sum_j a w_ij / rho_ij + kappa / dt^2,  a = 2d/(lambda n0)
+//   A_ij = -a w_ij / rho_ij (j != i),  A_ii = sum_j a w_ij / rho_ij + kappa / dt^2,  a = 2d/(lambda
+//   n0)
 // is symmetric positive definite; b_i = gamma / dt^2 (n*_i - n0) / n0. rho_ij is the mean density
 // of i and j, which keeps A symmetric between phases of different density.
 #include <Eigen/SparseCore>
@@ -17,7 +18,7 @@ namespace mps {
 struct PpeSystem {
   Eigen::SparseMatrix<double> A;  // column-major, full symmetric pattern
   Eigen::VectorXd b;
-  Eigen::VectorXd p;                  // solution; holds the warm start on entry to a solver
+  Eigen::VectorXd p;                   // solution; holds the warm start on entry to a solver
   std::vector<Index> row_of_particle;  // -1 for particles not in the system
   std::vector<Index> particle_of_row;
   std::vector<int> column_start;  // assembly scratch

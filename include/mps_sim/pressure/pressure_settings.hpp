@@ -5,7 +5,7 @@
 namespace mps {
 
 struct PressureSettings {
-  std::string solver = "cg";                            // "cholmod" (direct) or "cg"
+  std::string solver = "cg";  // "cholmod" (direct) or "cg"
   // cg only: "jacobi" (default: the same accuracy as incomplete Cholesky at about half the cost
   // on the shipped scenes, measured by mps_accuracy) or "incomplete_cholesky".
   std::string preconditioner = "jacobi";
@@ -22,7 +22,7 @@ struct PressureSettings {
   // b = -div(u*)/dt + gamma/dt^2 (n* - n0)/n0 (Tanaka & Masunaga 2010), smoother pressure; use it
   // with a small relaxation (0.01-0.05).
   std::string source = "density";
-  bool clamp_negative = true;         // p < 0 -> 0 after the solve (sample code)
+  bool clamp_negative = true;             // p < 0 -> 0 after the solve (sample code)
   bool minimum_pressure_gradient = true;  // grad p with p_j - min_j p_j (sample code, stable)
 };
 

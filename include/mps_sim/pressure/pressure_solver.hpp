@@ -1,17 +1,16 @@
 #pragma once
 // Solvers of the pressure Poisson system behind one small interface, chosen by name in the scene.
+#include <Eigen/SparseCore>
 #include <memory>
 #include <string>
-
-#include <Eigen/SparseCore>
 
 #include "mps_sim/pressure/pressure_settings.hpp"
 
 namespace mps {
 
 struct SolveReport {
-  int iterations = 0;      // 1 for a direct solve
-  double residual = 0.0;   // |b - A p| / |b|
+  int iterations = 0;     // 1 for a direct solve
+  double residual = 0.0;  // |b - A p| / |b|
   bool converged = true;
 };
 

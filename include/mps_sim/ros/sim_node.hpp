@@ -56,7 +56,7 @@ class SimNode {
   std::vector<std::string> overrides_;
   double rate_ = 100.0, cloud_rate_ = 20.0, status_rate_ = 10.0;
   int max_substeps_ = 200;
-  double delay_ = 0.1;        // s the realtime simulation runs behind ROS time
+  double delay_ = 0.1;         // s the realtime simulation runs behind ROS time
   double step_budget_ = 0.05;  // s of wall time one timer tick or pose may spend stepping
 
   std::unique_ptr<mps::Session> session_;

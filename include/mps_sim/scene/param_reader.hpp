@@ -29,7 +29,7 @@ class ParamReader {
   // Fails on any key not in the list (a misspelt key is never silently ignored).
   void expect_keys(std::initializer_list<const char*> allowed) const;
 
-  double number(const std::string& key) const;                  // required
+  double number(const std::string& key) const;                   // required
   double number(const std::string& key, double fallback) const;  // optional
   int integer(const std::string& key, int fallback) const;
   bool flag(const std::string& key, bool fallback) const;
@@ -43,7 +43,7 @@ class ParamReader {
   double positive(const std::string& key) const;
   double positive(const std::string& key, double fallback) const;
 
-  ParamReader child(const std::string& key) const;  // required mapping
+  ParamReader child(const std::string& key) const;                  // required mapping
   std::vector<ParamReader> sequence(const std::string& key) const;  // optional list of mappings
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;

@@ -28,8 +28,8 @@ struct Scene {
 };
 
 struct LoadOptions {
-  std::vector<std::string> overrides;  // "dotted.key=value"
-  std::string robot_description;       // URDF text for tools with `urdf:` (else their file)
+  std::vector<std::string> overrides;    // "dotted.key=value"
+  std::string robot_description;         // URDF text for tools with `urdf:` (else their file)
   std::string robot_description_source;  // its name in errors, e.g. "/robot_description"
 };
 

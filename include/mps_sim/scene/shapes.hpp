@@ -3,8 +3,8 @@
 // keeping the points of a lattice of spacing l0 whose signed distance lies in a band:
 //   filled: d < 0;  hollow with thickness t: -t < d < 0;  wall layers: 0 < d < layers * l0.
 // Boxes and cylinder caps use the max-norm, so wall corners are complete (no missing dummies).
-#include <array>
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -67,7 +67,8 @@ class CylinderShape : public Shape {  // from base along axis for length; a tube
 // A shape placed at a pose (the shape is given in its own frame): used for URDF collision parts.
 class PlacedShape : public Shape {
  public:
-  PlacedShape(std::unique_ptr<Shape> shape, const Vec3& position, const Eigen::Quaterniond& rotation);
+  PlacedShape(std::unique_ptr<Shape> shape, const Vec3& position,
+              const Eigen::Quaterniond& rotation);
   double signed_distance(const Vec3& x) const override;
   void bounds(Vec3& lo, Vec3& hi) const override;
 

@@ -11,8 +11,8 @@ namespace mps {
 
 struct AdvanceResult {
   int steps = 0;
-  bool reached = false;   // world.time is at the target
-  StepReport last;        // the last step's report (if steps > 0)
+  bool reached = false;  // world.time is at the target
+  StepReport last;       // the last step's report (if steps > 0)
   int rollbacks = 0;
 };
 

@@ -12,7 +12,7 @@ namespace mps {
 
 struct RunOptions {
   double duration = 1.0;
-  std::string out_dir;      // empty: write no files
+  std::string out_dir;       // empty: write no files
   bool write_frames = true;  // VTU frames (when out_dir is set and the scene asks for them)
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (Ctrl-C) to end the run cleanly
 };
@@ -20,7 +20,7 @@ struct RunOptions {
 struct RunSummary {
   std::int64_t steps = 0;
   double sim_time = 0.0;
-  double wall_time = 0.0;   // s
+  double wall_time = 0.0;    // s
   double output_time = 0.0;  // s spent writing files
   PhaseTimes phase;
   int rollbacks = 0;
@@ -28,9 +28,9 @@ struct RunSummary {
   int max_solver_iterations = 0;
   double max_density_error = 0.0;
   std::size_t fluid = 0, wall = 0, dummy = 0;
-  bool completed = false;    // reached the duration
-  std::string failure;       // non-empty if the simulation failed
-  std::string stopped;       // non-empty if stopped early on request
+  bool completed = false;  // reached the duration
+  std::string failure;     // non-empty if the simulation failed
+  std::string stopped;     // non-empty if stopped early on request
 };
 
 class SimulationRun {

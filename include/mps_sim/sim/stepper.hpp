@@ -33,7 +33,9 @@ struct StepperSettings {
 // Wall-clock seconds spent in each phase (accumulated by the stepper).
 struct PhaseTimes {
   double neighbors = 0, explicit_terms = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0;
-  double total() const { return neighbors + explicit_terms + ppe_assembly + ppe_solve + correction; }
+  double total() const {
+    return neighbors + explicit_terms + ppe_assembly + ppe_solve + correction;
+  }
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
 
@@ -46,7 +48,7 @@ struct StepReport {
   bool solver_converged = true;
   double max_density_error = 0.0;  // max |n* - n0| / n0 over interior fluid particles
   double max_speed = 0.0;
-  std::string failure;  // why the last attempt was rolled back (empty if none was)
+  std::string failure;             // why the last attempt was rolled back (empty if none was)
   std::size_t particles_left = 0;  // fluid particles removed because they left the domain
   PhaseTimes phase;
 };

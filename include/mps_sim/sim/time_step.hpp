@@ -6,9 +6,9 @@ namespace mps {
 
 struct TimeStepSettings {
   bool adaptive = false;
-  double dt = 1e-3;        // fixed step, or the largest step when adaptive
-  double courant = 0.2;    // adaptive: max|u| dt / l0 <= courant
-  double min_dt = 1e-7;    // below this the step is declared failed
+  double dt = 1e-3;      // fixed step, or the largest step when adaptive
+  double courant = 0.2;  // adaptive: max|u| dt / l0 <= courant
+  double min_dt = 1e-7;  // below this the step is declared failed
 };
 
 struct StabilitySettings {
@@ -27,7 +27,7 @@ struct CollisionSettings {
 };
 
 struct NeighborSettings {
-  double skin = 0.3;         // extra search radius in units of l0; lists are reused while valid
+  double skin = 0.3;          // extra search radius in units of l0; lists are reused while valid
   int reorder_interval = 10;  // sort particle storage by cell every N steps (0 = never)
 };
 

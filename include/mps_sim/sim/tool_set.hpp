@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/particles.hpp"
 #include "mps_sim/sim/events.hpp"
 #include "mps_sim/sim/pose.hpp"
-#include "mps_sim/mps/particles.hpp"
 
 namespace mps {
 
@@ -34,13 +34,13 @@ class ToolSet {
  public:
   struct Tool {
     std::string name;
-    std::string frame;      // tool frame name (ROS tf frame / topic)
+    std::string frame;  // tool frame name (ROS tf frame / topic)
     Index material = -1;
-    double max_speed = 5.0;  // m/s
-    Pose pose;              // current pose (at world.time)
+    double max_speed = 5.0;            // m/s
+    Pose pose;                         // current pose (at world.time)
     std::deque<StampedPose> timeline;  // queued poses, increasing time
-    StampedPose last;       // the last pose passed (start of the current interpolation)
-    Wrench wrench;          // last measured
+    StampedPose last;                  // the last pose passed (start of the current interpolation)
+    Wrench wrench;                     // last measured
     std::size_t particles = 0;
   };
 
