@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "mps_sim/effects/gravity.hpp"
 #include "mps_sim/scene/param_reader.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/shapes.hpp"
@@ -569,16 +570,17 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
       }
     }
   } else {
-    // Without a domain block: the particles' bounding box grown by its own size on every side,
-    // room for splashes; a particle beyond it has left the scene (see Stepper).
+    // Without a domain block: the particles' bounding box grown by three times its size on every
+    // side, room for splashes and jets that come back; a particle beyond it has left the scene
+    // for good (falling out of an open tank) and is removed with an event (see Stepper).
     Vec3 lo = w.particles.position.front(), hi = lo;
     for (const auto& x : w.particles.position) {
       lo = lo.cwiseMin(x);
       hi = hi.cwiseMax(x);
     }
     const Vec3 size = hi - lo;
-    w.domain.min = lo - size;
-    w.domain.max = hi + size;
+    w.domain.min = lo - 3.0 * size;
+    w.domain.max = hi + 3.0 * size;
     if (d == 2) w.domain.min.z() = w.domain.max.z() = 0.0;
   }
 
@@ -600,6 +602,26 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   Pipeline pipeline;
   for (auto& [rank, e] : ranked) pipeline.push_back(std::move(e));
+  if (!r.has("domain")) {
+    // Against gravity, leave room for the highest jet the speed bound allows (v^2 / 2g, at most
+    // ten times the scene's size), so a jet that comes back down is never taken for lost.
+    for (const auto& e : pipeline) {
+      const auto* gravity = dynamic_cast<const Gravity*>(e.get());
+      if (!gravity) continue;
+      for (int a = 0; a < d; ++a) {
+        const double g = gravity->g()[a];
+        if (g == 0.0) continue;
+        const double size = (w.domain.max[a] - w.domain.min[a]) / 7.0;  // the bounding box
+        const double rise = std::min(
+            settings.stability.max_speed * settings.stability.max_speed / (2.0 * std::abs(g)),
+            10.0 * size);
+        if (g < 0.0)
+          w.domain.max[a] = std::max(w.domain.max[a], w.domain.max[a] - 3.0 * size + rise);
+        if (g > 0.0)
+          w.domain.min[a] = std::min(w.domain.min[a], w.domain.min[a] + 3.0 * size - rise);
+      }
+    }
+  }
 
   for (const auto& pp : r.sequence("probes")) scene.probes.push_back(make_probe(pp, w));
 

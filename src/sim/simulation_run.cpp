@@ -104,10 +104,13 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
   s.wall_time = since(start);
   s.phase = stepper.total_phase_times();
   if (files) {
-    CsvWriter events(options_.out_dir + "/events.csv", {"sequence", "time", "type", "message"});
+    CsvWriter events(options_.out_dir + "/events.csv",
+                     {"sequence", "time", "type", "x", "y", "z", "value", "message"});
     for (const auto& e : stepper.events().all()) {
-      events.row_text(
-          {std::to_string(e.sequence), std::to_string(e.time), e.type, "\"" + e.message + "\""});
+      events.row_text({std::to_string(e.sequence), std::to_string(e.time), e.type,
+                       std::to_string(e.position.x()), std::to_string(e.position.y()),
+                       std::to_string(e.position.z()), std::to_string(e.value),
+                       "\"" + e.message + "\""});
     }
     write_summary(s);
   }

@@ -153,8 +153,11 @@ TEST_P(DamBreakLargeStep, StaysBoundedThroughTheImpact) {
   EXPECT_TRUE(s.failure.empty()) << s.failure;
   EXPECT_TRUE(bad.empty()) << bad;
   EXPECT_TRUE(s.completed && w.time >= 1.0 - 1e-9) << "stopped at t = " << w.time;
-  EXPECT_EQ(w.particles.size(), n0);
-  EXPECT_EQ(w.count(ParticleKind::Fluid), fluid0);
+  // No particle vanishes silently: those that fell out of the domain after spilling over the
+  // 0.6 m wall were removed by the stepper and counted (particles_left_domain events).
+  EXPECT_EQ(w.particles.size() + s.particles_left, n0);
+  EXPECT_EQ(w.count(ParticleKind::Fluid) + s.particles_left, fluid0);
+  EXPECT_LE(s.particles_left, spilled.size());
   EXPECT_LE(spilled.size(), fluid0 / 20) << "more than 5 % of the water went over the walls";
   // Every rollback is reported as an event.
   int rollback_events = 0;
