@@ -54,6 +54,7 @@ mps_add_test(unit_scene_errors unit test/unit/scene_errors_test.cpp TIMEOUT 60)
 mps_add_test(unit_scene_overrides unit test/unit/scene_overrides_test.cpp TIMEOUT 60)
 mps_add_test(unit_particles_permute unit test/unit/particles_permute_test.cpp TIMEOUT 60)
 mps_add_test(unit_tool_set unit test/unit/tool_set_test.cpp TIMEOUT 60)
+mps_add_test(unit_constitutive_model unit test/unit/constitutive_model_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
