@@ -90,6 +90,8 @@ install(TARGETS mps_core mps_ros mps_sim_node mps_sim_nodelet mps_run mps_bench 
 install(DIRECTORY include/mps_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The shipped trajectories: tool_press.launch finds them at $(find mps_sim)/test/data/bags.
+install(DIRECTORY test/data/bags DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data)
 
 # ---- tests ------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
