@@ -494,6 +494,38 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   }
 }
 
+// Without a domain block: the particles' bounding box grown by three times its size on every side
+// (room for splashes and jets that come back) and, against gravity, by the highest jet the speed
+// bound allows (v^2 / 2g, at most ten times the size). A fluid particle beyond it has left the
+// scene for good (fallen out of an open tank) and is removed with an event (see Stepper).
+Domain automatic_domain(const World& w, const Pipeline& pipeline,
+                        const StabilitySettings& stability) {
+  const int d = w.dimension();
+  Vec3 lo = w.particles.position.front(), hi = lo;
+  for (const auto& x : w.particles.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const Vec3 size = hi - lo;
+  Domain domain = w.domain;
+  domain.min = lo - 3.0 * size;
+  domain.max = hi + 3.0 * size;
+  for (const auto& e : pipeline) {
+    const auto* gravity = dynamic_cast<const Gravity*>(e.get());
+    if (!gravity) continue;
+    for (int a = 0; a < d; ++a) {
+      const double g = gravity->g()[a];
+      if (g == 0.0) continue;
+      const double rise =
+          std::min(stability.max_speed * stability.max_speed / (2.0 * std::abs(g)), 10.0 * size[a]);
+      if (g < 0.0) domain.max[a] = std::max(domain.max[a], hi[a] + rise);
+      if (g > 0.0) domain.min[a] = std::min(domain.min[a], lo[a] - rise);
+    }
+  }
+  if (d == 2) domain.min.z() = domain.max.z() = 0.0;
+  return domain;
+}
+
 Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry& registry,
                   const LoadOptions& options) {
   auto overridden = std::make_shared<std::set<std::string>>();
@@ -569,19 +601,6 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
         w.domain.periodic[s[0] - 'x'] = true;
       }
     }
-  } else {
-    // Without a domain block: the particles' bounding box grown by three times its size on every
-    // side, room for splashes and jets that come back; a particle beyond it has left the scene
-    // for good (falling out of an open tank) and is removed with an event (see Stepper).
-    Vec3 lo = w.particles.position.front(), hi = lo;
-    for (const auto& x : w.particles.position) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    const Vec3 size = hi - lo;
-    w.domain.min = lo - 3.0 * size;
-    w.domain.max = hi + 3.0 * size;
-    if (d == 2) w.domain.min.z() = w.domain.max.z() = 0.0;
   }
 
   // Effects: only those listed are constructed, in the registry's order.
@@ -602,26 +621,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   Pipeline pipeline;
   for (auto& [rank, e] : ranked) pipeline.push_back(std::move(e));
-  if (!r.has("domain")) {
-    // Against gravity, leave room for the highest jet the speed bound allows (v^2 / 2g, at most
-    // ten times the scene's size), so a jet that comes back down is never taken for lost.
-    for (const auto& e : pipeline) {
-      const auto* gravity = dynamic_cast<const Gravity*>(e.get());
-      if (!gravity) continue;
-      for (int a = 0; a < d; ++a) {
-        const double g = gravity->g()[a];
-        if (g == 0.0) continue;
-        const double size = (w.domain.max[a] - w.domain.min[a]) / 7.0;  // the bounding box
-        const double rise = std::min(
-            settings.stability.max_speed * settings.stability.max_speed / (2.0 * std::abs(g)),
-            10.0 * size);
-        if (g < 0.0)
-          w.domain.max[a] = std::max(w.domain.max[a], w.domain.max[a] - 3.0 * size + rise);
-        if (g > 0.0)
-          w.domain.min[a] = std::min(w.domain.min[a], w.domain.min[a] + 3.0 * size - rise);
-      }
-    }
-  }
+  if (!r.has("domain")) w.domain = automatic_domain(w, pipeline, settings.stability);
 
   for (const auto& pp : r.sequence("probes")) scene.probes.push_back(make_probe(pp, w));
 

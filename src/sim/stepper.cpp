@@ -100,15 +100,17 @@ void Stepper::remove_escaped(StepReport& report) {
   // neighbour grid over the whole fall.
   auto& p = world_.particles;
   std::size_t gone = 0;
+  Vec3 where = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (moves_freely(p.kind[i]) && !world_.domain.contains(p.position[i])) ++gone;
+    if (moves_freely(p.kind[i]) && !world_.domain.contains(p.position[i])) {
+      ++gone;
+      where = p.position[i];
+    }
   }
   if (gone == 0) return;
   std::vector<bool> keep(p.size());
-  Vec3 where = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    keep[i] = !(moves_freely(p.kind[i]) && !world_.domain.contains(p.position[i]));
-    if (!keep[i]) where = p.position[i];
+    keep[i] = !moves_freely(p.kind[i]) || world_.domain.contains(p.position[i]);
   }
   p.keep_only(keep);
   report.particles_left += gone;

@@ -86,10 +86,11 @@ void ToolSet::prepare_step(World& world, double dt, EventLog& events) {
   if (tools_.empty()) return;
   auto& p = world.particles;
   const double t1 = world.time + dt;
-  std::vector<Pose> from(tools_.size()), to(tools_.size());
+  std::vector<Pose>& to = target_;
+  to.resize(tools_.size());
   for (std::size_t k = 0; k < tools_.size(); ++k) {
     Tool& tool = tools_[k];
-    from[k] = tool.pose;
+    const Pose from = tool.pose;
     to[k] = target_at(tool, t1);
     while (!tool.timeline.empty() && tool.timeline.front().time <= t1) {
       tool.last = tool.timeline.front();
@@ -97,11 +98,11 @@ void ToolSet::prepare_step(World& world, double dt, EventLog& events) {
     }
     // Teleport guard: no tool point moves faster than max_speed.
     const double extent = 0.5;  // rotation is bounded through a 0.5 m lever arm
-    const double angle = from[k].orientation.angularDistance(to[k].orientation);
-    const double travel = (to[k].position - from[k].position).norm() + angle * extent;
+    const double angle = from.orientation.angularDistance(to[k].orientation);
+    const double travel = (to[k].position - from.position).norm() + angle * extent;
     if (travel > tool.max_speed * dt) {
       const double s = tool.max_speed * dt / travel;
-      to[k] = interpolate(from[k], to[k], s);
+      to[k] = interpolate(from, to[k], s);
       if (world.time - clamp_reported_[k] > 1.0) {
         clamp_reported_[k] = world.time;
         std::ostringstream msg;
@@ -130,7 +131,10 @@ void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbo
   const double re = world.re_gradient();
   const double coef = world.dimension() / world.reference.n0_gradient;
   const double volume = std::pow(world.spacing, world.dimension());
-  std::vector<Vec3> force(tools_.size(), Vec3::Zero()), torque(tools_.size(), Vec3::Zero());
+  std::vector<Vec3>& force = force_;
+  std::vector<Vec3>& torque = torque_;
+  force.assign(tools_.size(), Vec3::Zero());
+  torque.assign(tools_.size(), Vec3::Zero());
   for (std::size_t j = 0; j < p.size(); ++j) {
     const int k = static_cast<int>(index[j]);
     if (k < 0 || p.kind[j] == ParticleKind::Dummy) continue;

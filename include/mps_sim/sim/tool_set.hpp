@@ -79,6 +79,8 @@ class ToolSet {
   Pose target_at(const Tool& tool, double t) const;
   std::vector<Tool> tools_;
   std::vector<double> clamp_reported_;  // sim time of the last clamp event per tool (throttle)
+  std::vector<Pose> target_;            // per-step scratch: each tool's pose at t + dt
+  std::vector<Vec3> force_, torque_;    // per-step scratch of measure_wrenches
 };
 
 }  // namespace mps
