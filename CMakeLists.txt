@@ -37,7 +37,9 @@ add_library(mps_core
   src/pressure/pressure_solver.cpp
   src/pressure/cholmod_solver.cpp
   src/pressure/cg_solver.cpp
+  src/effects/contact.cpp
   src/effects/effect_registry.cpp
+  src/effects/elasticity.cpp
   src/effects/gravity.cpp
   src/effects/viscosity.cpp
   src/effects/viscoelastic/constitutive_model.cpp

@@ -55,9 +55,16 @@ mps_add_test(unit_scene_overrides unit test/unit/scene_overrides_test.cpp TIMEOU
 mps_add_test(unit_particles_permute unit test/unit/particles_permute_test.cpp TIMEOUT 60)
 mps_add_test(unit_tool_set unit test/unit/tool_set_test.cpp TIMEOUT 60)
 mps_add_test(unit_constitutive_model unit test/unit/constitutive_model_test.cpp TIMEOUT 60)
+mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
+mps_add_test(validation_cantilever validation test/validation/cantilever_test.cpp TIMEOUT 300)
+if(TARGET validation_cantilever)
+  # 640 particles: one thread is faster than two (fork/join per elastic sub-step dominates).
+  set_tests_properties(_ctest_${PROJECT_NAME}_gtest_validation_cantilever
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
 
 # ---- stability: the hard-case suite -------------------------------------------------------------
 mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp TIMEOUT 600)

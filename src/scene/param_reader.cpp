@@ -158,4 +158,16 @@ std::vector<ParamReader> ParamReader::sequence(const std::string& key) const {
   return out;
 }
 
+std::vector<std::string> ParamReader::names(const std::string& key) const {
+  std::vector<std::string> out;
+  if (!has(key)) return out;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "expected a list of names such as [a, b]");
+  for (const auto& item : n) {
+    if (!item.IsScalar()) fail(key, "expected a list of names such as [a, b]");
+    out.push_back(item.as<std::string>());
+  }
+  return out;
+}
+
 }  // namespace mps

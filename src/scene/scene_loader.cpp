@@ -187,7 +187,8 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
     Material m;
     m.name = kv.first.as<std::string>();
     const ParamReader p = mats.child(m.name);
-    p.expect_keys({"behaviour", "density", "viscosity", "wall_velocity"});
+    p.expect_keys(
+        {"behaviour", "density", "viscosity", "wall_velocity", "youngs_modulus", "poisson_ratio"});
     const std::string b = p.text("behaviour");
     if (b == "fluid") {
       m.behaviour = Behaviour::Fluid;
@@ -195,12 +196,20 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
       m.behaviour = Behaviour::FixedWall;
     } else if (b == "kinematic_tool") {
       m.behaviour = Behaviour::KinematicTool;
+    } else if (b == "elastic_solid") {
+      m.behaviour = Behaviour::ElasticSolid;
+      m.youngs_modulus = p.positive("youngs_modulus");
+      m.poisson_ratio = p.number("poisson_ratio");
+      if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) {
+        p.fail("poisson_ratio", "must lie in (-1, 0.5) (got " + std::to_string(m.poisson_ratio) +
+                                    "; 0.5 is incompressible and has no finite Lame lambda)");
+      }
     } else {
-      p.fail("behaviour",
-             "unknown behaviour '" + b + "' (expected fluid, fixed_wall or kinematic_tool)");
+      p.fail("behaviour", "unknown behaviour '" + b +
+                              "' (expected fluid, elastic_solid, fixed_wall or kinematic_tool)");
     }
-    m.density =
-        m.behaviour == Behaviour::Fluid ? p.positive("density") : p.positive("density", 1000.0);
+    const bool has_mass = m.behaviour == Behaviour::Fluid || m.behaviour == Behaviour::ElasticSolid;
+    m.density = has_mass ? p.positive("density") : p.positive("density", 1000.0);
     m.viscosity = p.number("viscosity", 0.0);
     if (m.viscosity < 0.0) p.fail("viscosity", "must be >= 0");
     m.wall_velocity = p.vector("wall_velocity", dim, Vec3::Zero());
@@ -216,6 +225,8 @@ struct BodySpec {
   std::unique_ptr<Shape> shape;
   Index material = 0;
   bool wall = false;
+  bool solid = false;  // an elastic solid (particles of kind Solid)
+  bool block = false;  // a wall body filling its shape (fill: block)
   int wall_layers = 2, dummy_layers = 2;
   bool hollow = false;
   double thickness = 0.0;
@@ -276,6 +287,7 @@ BodySpec read_body(const ParamReader& p, const World& w) {
   b.material = w.material_index(mat);
   if (b.material < 0) p.fail("material", "unknown material '" + mat + "'");
   b.wall = w.materials[b.material].behaviour == Behaviour::FixedWall;
+  b.solid = w.materials[b.material].behaviour == Behaviour::ElasticSolid;
   if (w.materials[b.material].behaviour == Behaviour::KinematicTool) {
     p.fail("material",
            "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
@@ -284,7 +296,14 @@ BodySpec read_body(const ParamReader& p, const World& w) {
   b.shape = read_shape(p, d, tube);
   b.hollow = tube;
   const std::string fill = p.text("fill", b.hollow ? "hollow" : "filled");
-  if (fill != "filled" && fill != "hollow") p.fail("fill", "expected filled or hollow");
+  if (fill == "block") {
+    // A wall body normally lines the outside of its shape; a block fills the shape itself
+    // (a clamp, a support): wall particles within `layers` of its surface, dummy deeper.
+    if (!b.wall) p.fail("fill", "fill: block is for fixed_wall bodies");
+    b.block = true;
+  } else if (fill != "filled" && fill != "hollow") {
+    p.fail("fill", "expected filled, hollow or block (fixed walls)");
+  }
   b.hollow = fill == "hollow";
   if (b.hollow && !b.wall) b.thickness = p.positive("thickness");
   b.wall_layers = p.integer("layers", 2);
@@ -329,8 +348,11 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
         Vec3 x((i + 0.5) * l0, (j + 0.5) * l0, d == 3 ? (k + 0.5) * l0 : 0.0);
         if (!b.shape->admits(x)) continue;
         const double sd = b.shape->signed_distance(x);
-        ParticleKind kind = ParticleKind::Fluid;
-        if (b.wall) {
+        ParticleKind kind = b.solid ? ParticleKind::Solid : ParticleKind::Fluid;
+        if (b.block) {
+          if (sd >= -eps) continue;
+          kind = -sd < b.wall_layers * l0 ? ParticleKind::Wall : ParticleKind::Dummy;
+        } else if (b.wall) {
           if (sd <= eps) continue;
           if (sd < b.wall_layers * l0) {
             kind = ParticleKind::Wall;
@@ -346,7 +368,7 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
         if (!taken.insert({i, j, k}).second) continue;
         const Index idx = w.particles.add(x, kind, b.material);
         w.particles.velocity[idx] = b.wall ? w.materials[b.material].wall_velocity : b.velocity;
-        if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = sd;
+        if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = std::abs(sd);
       }
     }
   }
@@ -585,7 +607,9 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
   for (const auto& tp : r.sequence("tools")) read_tool(tp, w, options);
-  if (w.count(ParticleKind::Fluid) == 0) r.fail("bodies", "the scene has no fluid particles");
+  if (w.count(ParticleKind::Fluid) + w.count(ParticleKind::Solid) == 0) {
+    r.fail("bodies", "the scene has no fluid or elastic solid particles");
+  }
 
   // Domain: given (needed for periodic axes) or the particles' bounding box.
   if (r.has("domain")) {
@@ -621,6 +645,11 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   Pipeline pipeline;
   for (auto& [rank, e] : ranked) pipeline.push_back(std::move(e));
+  if (w.count(ParticleKind::Solid) > 0 &&
+      std::none_of(pipeline.begin(), pipeline.end(),
+                   [](const auto& e) { return e->name() == "elasticity"; })) {
+    r.fail("effects", "the scene has elastic_solid bodies: list the elasticity effect");
+  }
   if (!r.has("domain")) w.domain = automatic_domain(w, pipeline, settings.stability);
 
   for (const auto& pp : r.sequence("probes")) scene.probes.push_back(make_probe(pp, w));

@@ -20,6 +20,7 @@ double seconds_since(Clock::time_point t0) {
 PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
   neighbors += o.neighbors;
   explicit_terms += o.explicit_terms;
+  solids += o.solids;
   ppe_assembly += o.ppe_assembly;
   ppe_solve += o.ppe_solve;
   correction += o.correction;
@@ -31,7 +32,8 @@ Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
       pipeline_(std::move(pipeline)),
       settings_(std::move(settings)),
       solver_(make_pressure_solver(settings_.pressure)),
-      surface_(settings_.pressure.surface_threshold) {}
+      surface_(settings_.pressure.surface_threshold),
+      has_solids_(world_.count(ParticleKind::Solid) > 0) {}
 
 TimeStepLimit Stepper::next_time_step() const {
   const auto& ts = settings_.time_step;
@@ -40,7 +42,7 @@ TimeStepLimit Stepper::next_time_step() const {
     double umax = 0.0;
     const auto& p = world_.particles;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
+      if (has_dynamics(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
     }
     if (umax > 0.0 && ts.courant * world_.spacing / umax < limit.dt) {
       limit = {ts.courant * world_.spacing / umax, "courant"};
@@ -138,7 +140,12 @@ bool Stepper::advance(double dt, StepReport& report) {
     const EffectContext ctx{world_, ops, dt};
     for (auto& e : pipeline_) e->add_acceleration(ctx, acc_);
   }
-  move_explicitly(dt, acc_);
+  t.explicit_terms += seconds_since(t0);
+  t0 = Clock::now();
+  report.solid_substeps = advance_solids(dt);
+  t.solids += seconds_since(t0);
+  t0 = Clock::now();
+  move_explicitly(dt, acc_, report.solid_substeps == 0);
   if (settings_.collision.enabled) collide();
   t.explicit_terms += seconds_since(t0);
 
@@ -195,7 +202,32 @@ bool Stepper::neighbors_still_valid() const {
   return max_d2 < half_skin * half_skin;
 }
 
-void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc) {
+int Stepper::advance_solids(double dt) {
+  // Elastic waves need a far smaller step than the fluid: the solids (and, so that they meet
+  // them where they are, the walls and tools) advance in sub-steps of the largest size every
+  // effect allows, with symplectic Euler; the fluid waits for the pressure step.
+  if (!has_solids_) return 0;
+  double h = dt;
+  for (const auto& e : pipeline_) h = std::min(h, e->solid_time_step_limit(world_).dt);
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / h - 1e-9)));
+  h = dt / substeps;
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  const SolidContext ctx{world_, neighbors_, h, dt};
+  for (int s = 0; s < substeps; ++s) {
+    solid_acc_.assign(n, Vec3::Zero());
+    for (auto& e : pipeline_) e->add_solid_acceleration(ctx, solid_acc_);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (moves_freely(p.kind[i])) continue;
+      if (p.kind[i] == ParticleKind::Solid) p.velocity[i] += solid_acc_[i] * h;
+      p.position[i] += p.velocity[i] * h;
+    }
+  }
+  return substeps;
+}
+
+void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls) {
   auto& p = world_.particles;
   const auto n = static_cast<Index>(p.size());
 #pragma omp parallel for schedule(static)
@@ -203,7 +235,7 @@ void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc) {
     if (moves_freely(p.kind[i])) {
       p.velocity[i] += acc[i] * dt;
       p.position[i] += p.velocity[i] * dt;
-    } else {
+    } else if (move_walls) {
       p.position[i] += p.velocity[i] * dt;  // walls slide, tools follow their poses
     }
   }
@@ -309,14 +341,30 @@ void Stepper::correct_with_pressure_gradient(double dt) {
     min_pressure_[i] = pmin;
   }
   std::vector<Vec3>& du = acc_;
+  const double re_grad = world_.re_gradient();
+  const double coef = world_.dimension() / world_.reference.n0_gradient;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
-    if (!moves_freely(p.kind[i])) {
-      du[i].setZero();
-      continue;
-    }
     const double rho = world_.materials[p.material[i]].density;
-    du[i] = -dt / rho * ops.gradient(i, p.pressure, min_pressure_[i], not_dummy);  // Eq. 27
+    if (moves_freely(p.kind[i])) {
+      du[i] = -dt / rho * ops.gradient(i, p.pressure, min_pressure_[i], not_dummy);  // Eq. 27
+    } else if (p.kind[i] == ParticleKind::Solid) {
+      // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient,
+      // d/n0 (p_i + p_j) (x_i - x_j) w / r^2 per unit volume, over fluid neighbours only (inside
+      // the solid, its own stress acts instead). Its pressure p_i is the PPE's wall value.
+      Vec3 f = Vec3::Zero();
+      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+        const Index j = *jp;
+        if (!moves_freely(p.kind[j])) continue;
+        const Vec3 r = world_.domain.displacement(p.position[j], p.position[i]);
+        const double r2 = r.squaredNorm();
+        const double w = weight(std::sqrt(r2), re_grad);
+        if (w > 0.0) f += (p.pressure[i] + p.pressure[j]) * w / r2 * r;
+      }
+      du[i] = dt / rho * coef * f;
+    } else {
+      du[i].setZero();
+    }
   }
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -335,7 +383,7 @@ bool Stepper::state_is_sane(double dt, StepReport& report) const {
     const bool ok =
         p.position[i].allFinite() && p.velocity[i].allFinite() && std::isfinite(p.pressure[i]);
     finite = finite && ok;
-    if (ok && moves_freely(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
+    if (ok && has_dynamics(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
   }
   report.max_speed = umax;
   if (!finite) {

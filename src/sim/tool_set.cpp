@@ -88,6 +88,8 @@ void ToolSet::prepare_step(World& world, double dt, EventLog& events) {
   const double t1 = world.time + dt;
   std::vector<Pose>& to = target_;
   to.resize(tools_.size());
+  contact_force_.assign(tools_.size(), Vec3::Zero());
+  contact_torque_.assign(tools_.size(), Vec3::Zero());
   for (std::size_t k = 0; k < tools_.size(); ++k) {
     Tool& tool = tools_[k];
     const Pose from = tool.pose;
@@ -153,11 +155,20 @@ void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbo
     force[k] += f;
     torque[k] += (p.position[j] - tools_[k].pose.position).cross(f);
   }
+  for (std::size_t k = 0; k < tools_.size() && k < contact_force_.size(); ++k) {
+    force[k] += contact_force_[k];
+    torque[k] += contact_torque_[k];
+  }
   for (std::size_t k = 0; k < tools_.size(); ++k) {
     const auto inv = tools_[k].pose.orientation.conjugate();
     tools_[k].wrench.force = inv * force[k];
     tools_[k].wrench.torque = inv * torque[k];
   }
+}
+
+void ToolSet::add_contact_reaction(int tool, const Vec3& force, const Vec3& torque) {
+  contact_force_[tool] += force;
+  contact_torque_[tool] += torque;
 }
 
 }  // namespace mps

@@ -12,6 +12,8 @@ const char* behaviour_name(Behaviour b) {
       return "fixed_wall";
     case Behaviour::KinematicTool:
       return "kinematic_tool";
+    case Behaviour::ElasticSolid:
+      return "elastic_solid";
   }
   return "?";
 }

@@ -4,7 +4,9 @@
 // only if the scene lists it (see EffectRegistry). It may
 //  - own per-particle state (add fields to Particles in its constructor, permuted with the rest),
 //  - add explicit accelerations before the pressure step (Fig. 2, "explicit terms"),
-//  - bound the time step,
+//  - act on elastic solids in the sub-steps the stepper runs inside each fluid step (stiff solids
+//    need a much smaller step than the fluid; see Stepper::advance_solids),
+//  - bound the time step (and the solid sub-step),
 //  - update its state and emit events after the pressure correction.
 #include <limits>
 #include <string>
@@ -27,6 +29,15 @@ struct EffectContext {
   double dt;
 };
 
+// One solid sub-step: the world holds the positions and velocities at its start; neighbours are
+// those of the fluid step (their skin covers the motion within it).
+struct SolidContext {
+  World& world;
+  const NeighborSearch& neighbors;
+  double dt;       // the sub-step
+  double step_dt;  // the fluid step it belongs to
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -39,6 +50,16 @@ class Effect {
   }
   // The largest time step this effect allows now (infinite if it sets none).
   virtual TimeStepLimit time_step_limit(const World& world) const {
+    (void)world;
+    return {};
+  }
+  // Adds this effect's acceleration on solid particles (kind Solid) for one solid sub-step.
+  virtual void add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) {
+    (void)ctx;
+    (void)acc;
+  }
+  // The largest solid sub-step this effect allows (infinite if it sets none).
+  virtual TimeStepLimit solid_time_step_limit(const World& world) const {
     (void)world;
     return {};
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Body force K of Eq. 15: a uniform acceleration on every fluid particle.
+// Body force K of Eq. 15: a uniform acceleration on every fluid and elastic solid particle.
 #include <memory>
 
 #include "mps_sim/effects/effect.hpp"
@@ -14,6 +14,7 @@ class Gravity : public Effect {
 
   std::string name() const override { return "gravity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
+  void add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) override;
   const Vec3& g() const { return g_; }
 
  private:

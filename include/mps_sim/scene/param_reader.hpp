@@ -45,6 +45,7 @@ class ParamReader {
 
   ParamReader child(const std::string& key) const;                  // required mapping
   std::vector<ParamReader> sequence(const std::string& key) const;  // optional list of mappings
+  std::vector<std::string> names(const std::string& key) const;     // optional list of names
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   std::string where(const std::string& key) const;  // "file:line: path.key"

@@ -1,6 +1,7 @@
 #pragma once
 // The MPS algorithm of Fig. 2, one time step at a time:
-//   neighbours -> explicit terms (every listed effect) -> temporary velocity and position
+//   neighbours -> explicit terms (every listed effect) -> elastic solids in sub-steps
+//   -> temporary velocity and position
 //   -> particle collision -> temporary number density n* -> free surface (n* < beta n0)
 //   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r.
 // A step that produces NaN/Inf or an exploding velocity is rolled back and retried with half the
@@ -32,9 +33,10 @@ struct StepperSettings {
 
 // Wall-clock seconds spent in each phase (accumulated by the stepper).
 struct PhaseTimes {
-  double neighbors = 0, explicit_terms = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0;
+  double neighbors = 0, explicit_terms = 0, solids = 0, ppe_assembly = 0, ppe_solve = 0,
+         correction = 0;
   double total() const {
-    return neighbors + explicit_terms + ppe_assembly + ppe_solve + correction;
+    return neighbors + explicit_terms + solids + ppe_assembly + ppe_solve + correction;
   }
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
@@ -50,6 +52,7 @@ struct StepReport {
   double max_speed = 0.0;
   std::string failure;             // why the last attempt was rolled back (empty if none was)
   std::size_t particles_left = 0;  // fluid particles removed because they left the domain
+  int solid_substeps = 0;          // elastic sub-steps inside this step (0: no solids)
   PhaseTimes phase;
 };
 
@@ -80,7 +83,8 @@ class Stepper {
   void remove_escaped(StepReport& report);
   void build_neighbors(bool allow_reorder);
   bool neighbors_still_valid() const;
-  void move_explicitly(double dt, const std::vector<Vec3>& acc);
+  int advance_solids(double dt);
+  void move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls);
   void collide();
   void solve_pressure(double dt, StepReport& report);
   void correct_with_pressure_gradient(double dt);
@@ -95,12 +99,14 @@ class Stepper {
   std::vector<Vec3> built_at_;  // positions at the last neighbour build
   PpeSystem ppe_;
   std::vector<Vec3> acc_;
+  std::vector<Vec3> solid_acc_;
   std::vector<double> min_pressure_;
   ToolSet last_good_tools_;
   Particles last_good_;  // state before the step, for rollback (effect fields included)
   EventLog events_;
   PhaseTimes total_;
   double dt_scale_ = 1.0;  // < 1 after a rollback, recovers by 10 % per good step
+  bool has_solids_;        // the scene has elastic solids (sub-stepped)
 };
 
 }  // namespace mps

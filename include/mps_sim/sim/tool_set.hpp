@@ -73,7 +73,11 @@ class ToolSet {
   // law holds pair by pair). For a submerged body at rest it gives Archimedes' buoyancy (test).
   // The stepper moves the fluid with the minimum-pressure form (Eq. 19 with p-hat), whose pair
   // forces are not antisymmetric and do not integrate to the surface force.
+  // Contact forces (Eq. 43, the contact effect) add their reaction on tool k during the step:
+  // force and torque about the tool origin in the world frame, already weighted by their share
+  // of the step; measure_wrenches adds them to the pressure part.
   void measure_wrenches(const World& world, const NeighborSearch& neighbors);
+  void add_contact_reaction(int tool, const Vec3& force, const Vec3& torque);
 
  private:
   Pose target_at(const Tool& tool, double t) const;
@@ -81,6 +85,7 @@ class ToolSet {
   std::vector<double> clamp_reported_;  // sim time of the last clamp event per tool (throttle)
   std::vector<Pose> target_;            // per-step scratch: each tool's pose at t + dt
   std::vector<Vec3> force_, torque_;    // per-step scratch of measure_wrenches
+  std::vector<Vec3> contact_force_, contact_torque_;  // this step's contact reactions
 };
 
 }  // namespace mps

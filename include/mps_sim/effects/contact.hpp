@@ -1,0 +1,52 @@
+#pragma once
+// Contact between tools and the bodies they push (Eq. 43). The chapter's Eq. 43 is garbled; this
+// is its standard penalty-spring form: a body particle i closer than the contact distance
+// d_c (a particle diameter, l0, by default) to a tool particle t is pushed away along the line
+// between them,
+//
+//   F_i = k (d_c - |r_it|) r_it / |r_it|   for |r_it| < d_c,  r_it = x_i - x_t,
+//
+// and the tool feels -F_i: summed over the tool's particles (force, and torque about the tool
+// frame's origin) it is the contact part of the tool's wrench (ToolSet), next to the pressure
+// part. The bodies pushed are the `bodies` materials (default: every elastic solid). Elastic
+// solids feel the springs in every solid sub-step (they are as stiff as the solid); a fluid
+// listed in `bodies` feels them once per fluid step and bounds its step (fluid normally meets
+// tools through the pressure equation alone).
+//
+// Stiffness k (`stiffness`, N/m; in 2D per metre of depth, i.e. Pa): by default E l0^(d-2) of the
+// stiffest elastic solid, the stiffness of one particle's worth of that solid.
+#include <memory>
+#include <vector>
+
+#include "mps_sim/effects/effect.hpp"
+#include "mps_sim/scene/param_reader.hpp"
+
+namespace mps {
+
+class Contact : public Effect {
+ public:
+  Contact(double stiffness, double distance, std::vector<char> pushes_material)
+      : stiffness_(stiffness), distance_(distance), pushes_(std::move(pushes_material)) {}
+  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
+
+  std::string name() const override { return "contact"; }
+  void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
+  void add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) override;
+  TimeStepLimit time_step_limit(const World& world) const override;
+  TimeStepLimit solid_time_step_limit(const World& world) const override;
+
+  double stiffness() const { return stiffness_; }
+
+ private:
+  // Pushes the listed particles of the given kind away from tool particles; the tools' reactions,
+  // times `share` (this call's fraction of the fluid step), go to the ToolSet.
+  void push(World& world, const NeighborSearch& neighbors, ParticleKind kind, double share,
+            std::vector<Vec3>& acc);
+  TimeStepLimit spring_limit(const World& world, Behaviour behaviour) const;
+
+  double stiffness_;
+  double distance_;           // m
+  std::vector<char> pushes_;  // per material: pushed by tools
+};
+
+}  // namespace mps
