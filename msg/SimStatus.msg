@@ -12,7 +12,9 @@ uint32 substeps                   # steps taken since the last status
 uint32 solver_iterations          # pressure solver iterations of the last step
 float64 solver_residual
 float64 max_density_error         # max |n* - n0| / n0 of the last step
+uint32 solid_substeps             # elastic sub-steps in the last step (0: no elastic solids)
 uint32 fluid_particles
+uint32 elastic_particles          # elastic solid particles (vessel)
 uint32 wall_particles
 uint32 tool_particles
 uint32 rollbacks                  # total steps rolled back (halved dt)

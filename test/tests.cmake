@@ -60,11 +60,13 @@ mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
 mps_add_test(validation_cantilever validation test/validation/cantilever_test.cpp TIMEOUT 300)
-if(TARGET validation_cantilever)
-  # 640 particles: one thread is faster than two (fork/join per elastic sub-step dominates).
-  set_tests_properties(_ctest_${PROJECT_NAME}_gtest_validation_cantilever
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
-endif()
+mps_add_test(validation_filled_ring validation test/validation/filled_ring_test.cpp TIMEOUT 300)
+# A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
+foreach(t validation_cantilever validation_filled_ring unit_contact)
+  if(TARGET ${t})
+    set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+  endif()
+endforeach()
 
 # ---- stability: the hard-case suite -------------------------------------------------------------
 mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp TIMEOUT 600)

@@ -38,59 +38,65 @@ std::unique_ptr<Effect> Contact::create(const ParamReader& params, World& world)
     k = stiffest * std::pow(world.spacing, d - 2);
   }
   const double distance = params.positive("distance", 1.0) * world.spacing;
-  return std::make_unique<Contact>(k, distance, std::move(pushes));
+  bool fluid = false;
+  for (std::size_t m = 0; m < pushes.size(); ++m) {
+    fluid = fluid || (pushes[m] && world.materials[m].behaviour == Behaviour::Fluid);
+  }
+  return std::make_unique<Contact>(k, distance, std::move(pushes), fluid);
 }
 
-void Contact::push(World& world, const NeighborSearch& neighbors, ParticleKind kind, double share,
-                   std::vector<Vec3>& acc) {
-  auto& p = world.particles;
-  const auto n = static_cast<Index>(p.size());
+void Contact::find_candidates(const World& world, const NeighborSearch& neighbors,
+                              ParticleKind kind) {
+  // Pairs that can come into reach within this step: closer than the contact distance plus l0
+  // (in a step nothing moves more than a fraction of l0: Courant number and the tools' speed).
+  const auto& p = world.particles;
   const auto& tool_index = p.scalar_field(ToolSet::kToolIndex);
-  const std::size_t tools = world.tools.size();
-  if (tools == 0) return;
-  const double volume = std::pow(world.spacing, world.dimension());
-  std::vector<Vec3> origin(tools);
-  for (std::size_t k = 0; k < tools; ++k)
-    origin[k] = world.tools.tool(static_cast<int>(k)).pose.position;
-  std::vector<Vec3> force(tools, Vec3::Zero()), torque(tools, Vec3::Zero());
-#pragma omp parallel
-  {
-    std::vector<Vec3> f_local(tools, Vec3::Zero()), t_local(tools, Vec3::Zero());
-#pragma omp for schedule(dynamic, 256)
-    for (Index i = 0; i < n; ++i) {
-      if (p.kind[i] != kind || !pushes_[p.material[i]]) continue;
-      Vec3 f_i = Vec3::Zero();
-      for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-        const Index t = *jp;
-        const int k = static_cast<int>(tool_index[t]);
-        if (k < 0) continue;
-        const Vec3 r = world.domain.displacement(p.position[t], p.position[i]);  // x_i - x_t
-        const double dist = r.norm();
-        if (dist >= distance_ || dist <= 0.0) continue;
-        const Vec3 f = stiffness_ * (distance_ - dist) / dist * r;  // Eq. 43 (penalty form)
-        f_i += f;
-        f_local[k] -= f;
-        t_local[k] -= (p.position[t] - origin[k]).cross(f);
+  const double reach = distance_ + world.spacing;
+  candidates_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != kind || !pushes_[p.material[i]]) continue;
+    const auto ii = static_cast<Index>(i);
+    for (const Index* jp = neighbors.begin(ii); jp != neighbors.end(ii); ++jp) {
+      const int k = static_cast<int>(tool_index[*jp]);
+      if (k < 0) continue;
+      if (world.domain.displacement(p.position[*jp], p.position[i]).squaredNorm() < reach * reach) {
+        candidates_.push_back({ii, *jp, k});
       }
-      acc[i] += f_i / (world.materials[p.material[i]].density * volume);
-    }
-#pragma omp critical
-    for (std::size_t k = 0; k < tools; ++k) {
-      force[k] += f_local[k];
-      torque[k] += t_local[k];
     }
   }
+}
+
+void Contact::push(World& world, double share, std::vector<Vec3>& acc) {
+  auto& p = world.particles;
+  const std::size_t tools = world.tools.size();
+  const double volume = std::pow(world.spacing, world.dimension());
+  force_.assign(tools, Vec3::Zero());
+  torque_.assign(tools, Vec3::Zero());
+  for (const Candidate& c : candidates_) {
+    const Vec3 r = world.domain.displacement(p.position[c.tool_particle], p.position[c.body]);
+    const double dist = r.norm();  // r = x_i - x_t
+    if (dist >= distance_ || dist <= 0.0) continue;
+    const Vec3 f = stiffness_ * (distance_ - dist) / dist * r;  // Eq. 43 (penalty form)
+    acc[c.body] += f / (world.materials[p.material[c.body]].density * volume);
+    force_[c.tool] -= f;
+    torque_[c.tool] -=
+        (p.position[c.tool_particle] - world.tools.tool(c.tool).pose.position).cross(f);
+  }
   for (std::size_t k = 0; k < tools; ++k) {
-    world.tools.add_contact_reaction(static_cast<int>(k), share * force[k], share * torque[k]);
+    world.tools.add_contact_reaction(static_cast<int>(k), share * force_[k], share * torque_[k]);
   }
 }
 
 void Contact::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
-  push(ctx.world, ctx.ops.neighbors(), ParticleKind::Fluid, 1.0, acc);
+  if (ctx.world.tools.size() == 0 || !pushes_fluid_) return;
+  find_candidates(ctx.world, ctx.ops.neighbors(), ParticleKind::Fluid);
+  push(ctx.world, 1.0, acc);
 }
 
 void Contact::add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) {
-  push(ctx.world, ctx.neighbors, ParticleKind::Solid, ctx.dt / ctx.step_dt, acc);
+  if (ctx.world.tools.size() == 0) return;
+  if (ctx.substep == 0) find_candidates(ctx.world, ctx.neighbors, ParticleKind::Solid);
+  push(ctx.world, ctx.dt / ctx.step_dt, acc);
 }
 
 // A particle of mass m on a spring k oscillates with period 2 pi sqrt(m / k); explicit

@@ -154,7 +154,25 @@ void Elasticity::build_bonds(World& world, const NeighborSearch& neighbors) {
       }
     }
   }
+  // The hot loops stream the bonds every sub-step: compact arrays in single precision (half the
+  // memory traffic; the relative error it adds to F, ~1e-7, is far below strains of interest).
+  const std::size_t nb = bonds_.size();
+  bond_other_.resize(nb);
+  bond_c_.resize(nb);
+  bond_c_reverse_.resize(nb);
+  bond_x0_.resize(nb);
+  bond_w_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    bond_other_[b] = bonds_[b].other;
+    bond_c_[b] = bonds_[b].c.cast<float>();
+    bond_c_reverse_[b] = bonds_[bonds_[b].reverse].c.cast<float>();
+    bond_x0_[b] = bonds_[b].X.cast<float>();
+    bond_w_[b] = static_cast<float>(bonds_[b].w);
+  }
+  bonds_.clear();
+  bonds_.shrink_to_fit();
   index_of_id_.resize(m);
+  position_of_id_.resize(m);
   deformation_.assign(m, Mat3::Identity());
   piola_.assign(m, Mat3::Zero());
 }
@@ -204,23 +222,26 @@ void Elasticity::gradient_weights(Index k, int d) {
   for (int b = bond_start_[k]; b < bond_start_[k + 1]; ++b) bonds_[b].c.setZero();
 }
 
-// F_i, the stress P_i A_i^-1, and the output fields, for every bonded id.
-void Elasticity::update_deformation(World& world) {
+// F_i and the stress P_i for every bonded id; the output fields too if outputs is set.
+void Elasticity::update_deformation(World& world, bool outputs) {
   auto& p = world.particles;
   const int d = world.dimension();
   const double re = world.re_gradient();
   auto& von_mises = p.scalar_field(kVonMises);
   auto& strain = p.scalar_field(kStrain);
   const auto m = static_cast<Index>(index_of_id_.size());
+  const bool periodic = world.domain.any_periodic();
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < m; ++k) position_of_id_[k] = p.position[index_of_id_[k]];
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < m; ++k) {
-    const Index i = index_of_id_[k];
+    const Vec3& xi = position_of_id_[k];
     Mat3 sum = Mat3::Zero();
     double n_i = 0.0;
     for (int b = bond_start_[k]; b < bond_start_[k + 1]; ++b) {
-      const Bond& bond = bonds_[b];
-      const Vec3 x = world.domain.displacement(p.position[i], p.position[index_of_id_[bond.other]]);
-      sum += x * bond.c.transpose();
+      const Vec3& xj = position_of_id_[bond_other_[b]];
+      const Vec3 x = periodic ? world.domain.displacement(xi, xj) : Vec3(xj - xi);
+      sum += x * bond_c_[b].cast<double>().transpose();
       if (settings_.strain_from_number_density) n_i += weight(x.norm(), re);
     }
     Mat3 f = sum;
@@ -233,12 +254,12 @@ void Elasticity::update_deformation(World& world) {
     }
     const Material& mat = world.materials[stress_material_[k]];
     const Mat3 s = mat.lame_lambda() * trace * Mat3::Identity() + 2.0 * mat.shear_modulus() * e;
-    const Mat3 piola = f * s;  // P = F S
     deformation_[k] = f;
-    piola_[k] = piola;
-    if (moves_[k]) {
+    piola_[k] = f * s;  // P = F S
+    if (outputs && moves_[k]) {
+      const Index i = index_of_id_[k];
       const double j = std::max(f.determinant(), 1e-12);
-      const Mat3 cauchy = piola * f.transpose() / j;
+      const Mat3 cauchy = piola_[k] * f.transpose() / j;
       von_mises[i] = std::sqrt(1.5) * deviator_norm(cauchy);
       strain[i] = std::sqrt(2.0 / 3.0) * deviator_norm(e);
     }
@@ -249,41 +270,45 @@ void Elasticity::add_solid_acceleration(const SolidContext& ctx, std::vector<Vec
   World& world = ctx.world;
   auto& p = world.particles;
   if (bond_start_.empty()) build_bonds(world, ctx.neighbors);
-  {
+  if (ctx.substep == 0) {  // where each id is now (particles are reordered between steps)
     const auto& id = p.scalar_field(kBondId);
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (id[i] >= 0.0) index_of_id_[static_cast<std::size_t>(id[i])] = static_cast<Index>(i);
     }
   }
-  update_deformation(world);
+  update_deformation(world, ctx.substep + 1 == ctx.substeps);
 
   const double n0 = world.reference.n0_gradient;
   const double hourglass = settings_.hourglass;
   const double damping = settings_.damping;
+  const bool periodic = world.domain.any_periodic();
   const auto m = static_cast<Index>(index_of_id_.size());
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < m; ++k) {
     if (!moves_[k]) continue;
     const Index i = index_of_id_[k];
+    const Vec3& xi = position_of_id_[k];
     const Material& mat = world.materials[p.material[i]];
     Vec3 stress_force = Vec3::Zero(), hourglass_force = Vec3::Zero(), damping_force = Vec3::Zero();
     for (int b = bond_start_[k]; b < bond_start_[k + 1]; ++b) {
-      const Bond& bond = bonds_[b];
-      const Index j = index_of_id_[bond.other];
+      const Index o = bond_other_[b];
       // f_i = V sum_j (P_i c_ij - P_j c_ji): minus the gradient of the stored energy.
-      stress_force += piola_[k] * bond.c - piola_[bond.other] * bonds_[bond.reverse].c;
+      stress_force +=
+          piola_[k] * bond_c_[b].cast<double>() - piola_[o] * bond_c_reverse_[b].cast<double>();
       if (hourglass > 0.0) {
         // The bond's deviation from what the two deformation gradients predict, along the bond.
-        const Vec3 x = world.domain.displacement(p.position[i], p.position[j]);
-        const double r = x.norm();
-        if (r > 0.0) {
-          const Vec3 dir = x / r;
-          const double gap_i = (deformation_[k] * bond.X - x).dot(dir);
-          const double gap_j = (deformation_[bond.other] * bond.X - x).dot(dir);
-          hourglass_force -= bond.w * (gap_i + gap_j) / bond.X.squaredNorm() * dir;
+        const Vec3& xj = position_of_id_[o];
+        const Vec3 x = periodic ? world.domain.displacement(xi, xj) : Vec3(xj - xi);
+        // (gap . x / r) along x / r, over |X|^2: one division, no square root.
+        const double r2 = x.squaredNorm();
+        if (r2 > 0.0) {
+          const Vec3 x0 = bond_x0_[b].cast<double>();
+          const double gap = ((deformation_[k] + deformation_[o]) * x0 - 2.0 * x).dot(x);
+          hourglass_force -= (bond_w_[b] * gap / (r2 * x0.squaredNorm())) * x;
         }
       }
-      if (damping > 0.0) damping_force += bond.w * (p.velocity[j] - p.velocity[i]);
+      if (damping > 0.0)
+        damping_force += bond_w_[b] * (p.velocity[index_of_id_[o]] - p.velocity[i]);
     }
     acc[i] += stress_force / mat.density +
               (0.5 * hourglass * mat.youngs_modulus / (mat.density * n0)) * hourglass_force +

@@ -55,6 +55,8 @@ bool belongs(const mps::World& world, std::size_t i, CloudKind kind,
       return mps::moves_freely(world.particles.kind[i]);
     case CloudKind::Solid:
       return world.particles.kind[i] == mps::ParticleKind::Wall && !is_tool;
+    case CloudKind::Elastic:
+      return world.particles.kind[i] == mps::ParticleKind::Solid;
     case CloudKind::Tools:
       return is_tool && world.particles.kind[i] != mps::ParticleKind::Dummy;
   }
@@ -87,9 +89,39 @@ void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud
   cloud.height = 1;
   cloud.width = static_cast<uint32_t>(n);
   cloud.is_dense = true;
+  if (kind == CloudKind::Elastic) {
+    mod.setPointCloud2Fields(8, "x", 1, PointField::FLOAT32, "y", 1, PointField::FLOAT32, "z", 1,
+                             PointField::FLOAT32, "pressure", 1, PointField::FLOAT32,
+                             "von_mises_stress", 1, PointField::FLOAT32, "equivalent_strain", 1,
+                             PointField::FLOAT32, "displacement", 1, PointField::FLOAT32,
+                             "material", 1, PointField::FLOAT32);
+    mod.resize(n);
+  }
   sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
   sensor_msgs::PointCloud2Iterator<float> pr(cloud, "pressure");
-  if (kind == CloudKind::Fluid) {
+  if (kind == CloudKind::Elastic) {
+    // The elastic bodies (vessel wall): RViz colours them by stress, strain or displacement.
+    const auto* stress =
+        p.has_field("von_mises_stress") ? &p.scalar_field("von_mises_stress") : nullptr;
+    const auto* strain =
+        p.has_field("equivalent_strain") ? &p.scalar_field("equivalent_strain") : nullptr;
+    const auto* x0 =
+        p.has_field(mps::kInitialPosition) ? &p.vector_field(mps::kInitialPosition) : nullptr;
+    sensor_msgs::PointCloud2Iterator<float> vm(cloud, "von_mises_stress"),
+        eq(cloud, "equivalent_strain"), disp(cloud, "displacement"), mat(cloud, "material");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!belongs(world, i, kind, tool)) continue;
+      *x = p.position[i].x();
+      *y = p.position[i].y();
+      *z = p.position[i].z();
+      *pr = p.pressure[i];
+      *vm = stress ? (*stress)[i] : 0.0;
+      *eq = strain ? (*strain)[i] : 0.0;
+      *disp = x0 ? (p.position[i] - (*x0)[i]).norm() : 0.0;
+      *mat = p.material[i];
+      ++x, ++y, ++z, ++pr, ++vm, ++eq, ++disp, ++mat;
+    }
+  } else if (kind == CloudKind::Fluid) {
     sensor_msgs::PointCloud2Iterator<float> vx(cloud, "vx"), vy(cloud, "vy"), vz(cloud, "vz");
     sensor_msgs::PointCloud2Iterator<float> nd(cloud, "number_density"), mat(cloud, "material"),
         sp(cloud, "speed");

@@ -17,6 +17,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   start_session();
   fluid_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/fluid", 1);
   solid_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/solid", 1);
+  elastic_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/elastic", 1);
   tool_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clouds/tools", 1);
   status_pub_ = nh_.advertise<mps_sim::SimStatus>("status", 10);
   // Latched with a deep queue: a late subscriber still gets the latest event, none is dropped.
@@ -278,6 +279,7 @@ void SimNode::publish_clouds() {
   const ros::Time stamp = origin_ + ros::Duration(world.time);
   const std::pair<ros::Publisher*, CloudKind> clouds[] = {{&fluid_cloud_pub_, CloudKind::Fluid},
                                                           {&solid_cloud_pub_, CloudKind::Solid},
+                                                          {&elastic_cloud_pub_, CloudKind::Elastic},
                                                           {&tool_cloud_pub_, CloudKind::Tools}};
   for (const auto& [pub, kind] : clouds) {
     if (pub->getNumSubscribers() == 0) continue;  // nobody listens: build nothing
@@ -335,7 +337,9 @@ void SimNode::on_status_timer(const ros::WallTimerEvent&) {
     for (std::size_t k = 0; k < world.tools.size(); ++k) n += world.tools.tool(int(k)).particles;
     return n;
   }();
+  s.solid_substeps = last_advance_.last.solid_substeps;
   s.fluid_particles = world.count(mps::ParticleKind::Fluid);
+  s.elastic_particles = world.count(mps::ParticleKind::Solid);
   s.wall_particles =
       world.count(mps::ParticleKind::Wall) + world.count(mps::ParticleKind::Dummy) - tool_particles;
   s.tool_particles = tool_particles;

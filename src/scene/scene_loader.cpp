@@ -280,7 +280,7 @@ std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube) {
 BodySpec read_body(const ParamReader& p, const World& w) {
   p.expect_keys({"name", "material", "shape", "min", "max", "center", "radius", "base", "axis",
                  "length", "fill", "thickness", "layers", "dummy_layers", "open", "open_ends",
-                 "velocity"});
+                 "velocity", "active"});
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -584,6 +584,8 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   if (body_readers.empty()) r.fail("bodies", "at least one body is needed");
   double estimate = 0.0;
   for (const auto& br : body_readers) {
+    // active: false drops a body (a scene variant, e.g. --set bodies[1].active=false).
+    if (!br.flag("active", true)) continue;
     bodies.push_back(read_body(br, w));
     estimate += body_volume_bound(bodies.back(), d) / std::pow(w.spacing, d);
   }
@@ -607,6 +609,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
   for (const auto& tp : r.sequence("tools")) read_tool(tp, w, options);
+  w.particles.add_vector_field(kInitialPosition) = w.particles.position;
   if (w.count(ParticleKind::Fluid) + w.count(ParticleKind::Solid) == 0) {
     r.fail("bodies", "the scene has no fluid or elastic solid particles");
   }

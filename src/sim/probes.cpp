@@ -189,6 +189,29 @@ class ToolWrench : public Probe {
   int d_;
 };
 
+// The largest displacement |x - x0| of a material's particles from where the scene put them (the
+// peak deflection of a vessel wall), or its largest component along -axis or +axis.
+class MaxDisplacement : public Probe {
+ public:
+  MaxDisplacement(std::string name, Index material) : name_(std::move(name)), material_(material) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    const auto& p = w.particles;
+    const auto& x0 = p.vector_field(kInitialPosition);
+    double v = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.material[i] == material_)
+        v = std::max(v, w.domain.displacement(x0[i], p.position[i]).norm());
+    }
+    out.push_back(v);
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+};
+
 }  // namespace
 
 std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
@@ -220,6 +243,10 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
     p.expect_keys({"type", "name", "material"});
     return std::make_unique<ParticleCount>(name, material_of(p, w, true));
   }
+  if (type == "max_displacement") {
+    p.expect_keys({"type", "name", "material"});
+    return std::make_unique<MaxDisplacement>(name, material_of(p, w, true));
+  }
   if (type == "tool_wrench") {
     p.expect_keys({"type", "name", "tool"});
     const std::string tool = p.text("tool");
@@ -230,7 +257,7 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
   p.fail("type",
          "unknown probe type '" + type +
              "' (expected max_coordinate, min_coordinate, centroid, pressure_at, kinetic_energy, "
-             "max_density_error, particle_count or tool_wrench)");
+             "max_density_error, particle_count, max_displacement or tool_wrench)");
 }
 
 }  // namespace mps

@@ -38,6 +38,7 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
   Stepper& stepper = *scene_.stepper;
   RunSummary s;
   s.fluid = world.count(ParticleKind::Fluid);
+  s.solid = world.count(ParticleKind::Solid);
   s.wall = world.count(ParticleKind::Wall);
   s.dummy = world.count(ParticleKind::Dummy);
 
@@ -121,16 +122,16 @@ void SimulationRun::write_summary(const RunSummary& s) const {
   std::ofstream out(options_.out_dir + "/summary.yaml");
   out << "scene: " << scene_.name << "\n"
       << "file: " << scene_.file << "\n"
-      << "particles: {fluid: " << s.fluid << ", wall: " << s.wall << ", dummy: " << s.dummy << "}\n"
+      << "particles: {fluid: " << s.fluid << ", solid: " << s.solid << ", wall: " << s.wall
+      << ", dummy: " << s.dummy << "}\n"
       << "steps: " << s.steps << "\n"
       << "sim_time_s: " << s.sim_time << "\n"
       << "wall_time_s: " << s.wall_time << "\n"
       << "real_time_factor: " << (s.wall_time > 0 ? s.sim_time / s.wall_time : 0.0) << "\n"
       << "particle_steps_per_s: "
-      << (s.wall_time > 0 ? double(s.fluid + s.wall + s.dummy) * s.steps / s.wall_time : 0.0)
-      << "\n"
+      << (s.wall_time > 0 ? double(s.particles()) * s.steps / s.wall_time : 0.0) << "\n"
       << "phase_time_s: {neighbors: " << s.phase.neighbors
-      << ", explicit_terms: " << s.phase.explicit_terms
+      << ", explicit_terms: " << s.phase.explicit_terms << ", solids: " << s.phase.solids
       << ", ppe_assembly: " << s.phase.ppe_assembly << ", ppe_solve: " << s.phase.ppe_solve
       << ", correction: " << s.phase.correction << ", output: " << s.output_time << "}\n"
       << "rollbacks: " << s.rollbacks << "\n"

@@ -150,7 +150,16 @@ bool Stepper::advance(double dt, StepReport& report) {
   t.explicit_terms += seconds_since(t0);
 
   t0 = Clock::now();
-  if (!neighbors_still_valid()) build_neighbors(false);
+  // The farthest any particle moved in the explicit phase: checked before the neighbour rebuild,
+  // which cannot bin NaN or runaway positions (diverging elastic sub-steps, for example).
+  const double moved = largest_displacement();
+  if (!std::isfinite(moved) || moved > settings_.stability.max_speed * dt) {
+    report.failure = "a particle moved " + std::to_string(moved) +
+                     " m in the explicit phase (faster than max_speed " +
+                     std::to_string(settings_.stability.max_speed) + " m/s)";
+    return false;
+  }
+  if (moved >= 0.5 * settings_.neighbors.skin * world_.spacing) build_neighbors(false);
   t.neighbors += seconds_since(t0);
 
   solve_pressure(dt, report);
@@ -189,17 +198,19 @@ void Stepper::build_neighbors(bool allow_reorder) {
   built_at_ = world_.particles.position;
 }
 
-bool Stepper::neighbors_still_valid() const {
+double Stepper::largest_displacement() const {
   // Lists hold all pairs within re_max + skin: valid while no particle moved more than skin / 2.
-  const double half_skin = 0.5 * settings_.neighbors.skin * world_.spacing;
   const auto& x = world_.particles.position;
   const auto n = static_cast<Index>(x.size());
   double max_d2 = 0.0;
-#pragma omp parallel for reduction(max : max_d2)
+  bool finite = true;
+#pragma omp parallel for reduction(max : max_d2) reduction(&& : finite)
   for (Index i = 0; i < n; ++i) {
-    max_d2 = std::max(max_d2, world_.domain.displacement(built_at_[i], x[i]).squaredNorm());
+    const double d2 = world_.domain.displacement(built_at_[i], x[i]).squaredNorm();
+    finite = finite && std::isfinite(d2);
+    max_d2 = std::max(max_d2, d2);
   }
-  return max_d2 < half_skin * half_skin;
+  return finite ? std::sqrt(max_d2) : std::numeric_limits<double>::infinity();
 }
 
 int Stepper::advance_solids(double dt) {
@@ -207,14 +218,15 @@ int Stepper::advance_solids(double dt) {
   // them where they are, the walls and tools) advance in sub-steps of the largest size every
   // effect allows, with symplectic Euler; the fluid waits for the pressure step.
   if (!has_solids_) return 0;
+  // After a rollback the sub-step shrinks with the step (dt_scale_): an unstable solid recovers.
   double h = dt;
-  for (const auto& e : pipeline_) h = std::min(h, e->solid_time_step_limit(world_).dt);
+  for (const auto& e : pipeline_) h = std::min(h, dt_scale_ * e->solid_time_step_limit(world_).dt);
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / h - 1e-9)));
   h = dt / substeps;
   auto& p = world_.particles;
   const auto n = static_cast<Index>(p.size());
-  const SolidContext ctx{world_, neighbors_, h, dt};
   for (int s = 0; s < substeps; ++s) {
+    const SolidContext ctx{world_, neighbors_, h, dt, s, substeps};
     solid_acc_.assign(n, Vec3::Zero());
     for (auto& e : pipeline_) e->add_solid_acceleration(ctx, solid_acc_);
 #pragma omp parallel for schedule(static)

@@ -118,18 +118,19 @@ int main(int argc, char** argv) {
       return true;
     });
     if (!args.quiet) std::fprintf(stderr, "\n");
-    const std::size_t n = summary.fluid + summary.wall + summary.dummy;
+    const std::size_t n = summary.particles();
     std::printf(
-        "%s: %zu particles (%zu fluid, %zu wall, %zu dummy), %lld steps, %.3f s simulated "
-        "in %.2f s (rtf %.3f), %.3g particle-steps/s\n",
-        scene.name.c_str(), n, summary.fluid, summary.wall, summary.dummy,
+        "%s: %zu particles (%zu fluid, %zu solid, %zu wall, %zu dummy), %lld steps, %.3f s "
+        "simulated in %.2f s (rtf %.3f), %.3g particle-steps/s\n",
+        scene.name.c_str(), n, summary.fluid, summary.solid, summary.wall, summary.dummy,
         static_cast<long long>(summary.steps), summary.sim_time - t_start, summary.wall_time,
         (summary.sim_time - t_start) / summary.wall_time,
         double(n) * summary.steps / summary.wall_time);
     std::printf(
-        "phases (s): neighbors %.2f, explicit %.2f, ppe assembly %.2f, ppe solve %.2f, "
-        "correction %.2f, output %.2f; results in %s/\n",
-        summary.phase.neighbors, summary.phase.explicit_terms, summary.phase.ppe_assembly,
+        "phases (s): neighbors %.2f, explicit %.2f, solids %.2f, ppe assembly %.2f, ppe solve "
+        "%.2f, correction %.2f, output %.2f; results in %s/\n",
+        summary.phase.neighbors, summary.phase.explicit_terms, summary.phase.solids,
+        summary.phase.ppe_assembly,
         summary.phase.ppe_solve, summary.phase.correction, summary.output_time, args.out.c_str());
     if (!summary.failure.empty()) {
       std::cerr << "mps_run: " << summary.failure << "\n";

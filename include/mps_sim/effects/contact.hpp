@@ -25,8 +25,11 @@ namespace mps {
 
 class Contact : public Effect {
  public:
-  Contact(double stiffness, double distance, std::vector<char> pushes_material)
-      : stiffness_(stiffness), distance_(distance), pushes_(std::move(pushes_material)) {}
+  Contact(double stiffness, double distance, std::vector<char> pushes_material, bool pushes_fluid)
+      : stiffness_(stiffness),
+        distance_(distance),
+        pushes_(std::move(pushes_material)),
+        pushes_fluid_(pushes_fluid) {}
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "contact"; }
@@ -38,15 +41,23 @@ class Contact : public Effect {
   double stiffness() const { return stiffness_; }
 
  private:
-  // Pushes the listed particles of the given kind away from tool particles; the tools' reactions,
+  struct Candidate {
+    Index body, tool_particle;
+    int tool;
+  };
+  // The body-tool particle pairs that may touch during this step (listed bodies of one kind).
+  void find_candidates(const World& world, const NeighborSearch& neighbors, ParticleKind kind);
+  // Pushes the candidates' bodies away from the tool particles in reach; the tools' reactions,
   // times `share` (this call's fraction of the fluid step), go to the ToolSet.
-  void push(World& world, const NeighborSearch& neighbors, ParticleKind kind, double share,
-            std::vector<Vec3>& acc);
+  void push(World& world, double share, std::vector<Vec3>& acc);
   TimeStepLimit spring_limit(const World& world, Behaviour behaviour) const;
 
   double stiffness_;
   double distance_;           // m
   std::vector<char> pushes_;  // per material: pushed by tools
+  bool pushes_fluid_;         // some listed material is a fluid
+  std::vector<Candidate> candidates_;
+  std::vector<Vec3> force_, torque_;  // per tool, scratch
 };
 
 }  // namespace mps

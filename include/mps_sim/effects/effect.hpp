@@ -36,6 +36,8 @@ struct SolidContext {
   const NeighborSearch& neighbors;
   double dt;       // the sub-step
   double step_dt;  // the fluid step it belongs to
+  int substep;     // 0 for the first sub-step of a step (particles are not reordered within one)
+  int substeps;    // sub-steps in this step
 };
 
 class Effect {

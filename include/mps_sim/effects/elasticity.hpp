@@ -54,7 +54,7 @@ class Elasticity : public Effect {
     bool quadratic_gradient = true;           // gradient: quadratic (default) or linear
     double hourglass = 0.1;                   // hourglass-control coefficient (dimensionless)
     double damping = 0.0;                     // bond viscosity, m^2/s
-    double courant = 0.25;                    // sub-step in units of l0 / c_p
+    double courant = 0.5;                     // sub-step in units of l0 / c_p
     std::vector<std::string> anchors;         // fixed_wall materials the solids are clamped to
   };
 
@@ -80,18 +80,22 @@ class Elasticity : public Effect {
   };
   void gradient_weights(Index k, int d);
   void build_bonds(World& world, const NeighborSearch& neighbors);
-  void update_deformation(World& world);
+  void update_deformation(World& world, bool outputs);
 
   Settings settings_;
   // Per bonded id (CSR bonds): the reference configuration, fixed at the start.
   std::vector<int> bond_start_;
-  std::vector<Bond> bonds_;
+  std::vector<Bond> bonds_;  // while building only
+  std::vector<Index> bond_other_;
+  std::vector<Eigen::Vector3f> bond_c_, bond_c_reverse_, bond_x0_;  // c_ij, c_ji, X_ij
+  std::vector<float> bond_w_;
   std::vector<double> n_reference_, trace_calibration_, laplacian_coefficient_;
   std::vector<Index>
       stress_material_;      // whose E and nu an id's stress uses (anchors: a neighbour's)
   std::vector<char> moves_;  // solid (1) or anchor (0)
   // Per id, recomputed each sub-step.
   std::vector<Index> index_of_id_;
+  std::vector<Vec3> position_of_id_;
   std::vector<Mat3> deformation_, piola_;  // F_i and P_i
 };
 

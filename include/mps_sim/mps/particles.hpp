@@ -13,6 +13,8 @@ namespace mps {
 // Field of wall, dummy and tool particles: their distance behind the wall surface (m), set when the
 // body is built; 0 for fluid. Used for the no-slip condition (Viscosity).
 inline constexpr const char* kWallDistance = "wall_distance";
+// Field of every particle: where it was when the scene was built (displacement = x - x0).
+inline constexpr const char* kInitialPosition = "initial_position";
 
 class Particles {
  public:

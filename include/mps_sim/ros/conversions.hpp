@@ -18,8 +18,8 @@ std::string to_pose(const geometry_msgs::Pose& msg, mps::Pose& out);
 geometry_msgs::Pose to_msg(const mps::Pose& pose);
 geometry_msgs::Wrench to_msg(const mps::Wrench& wrench);
 
-// Which particles a cloud holds.
-enum class CloudKind { Fluid, Solid, Tools };
+// Which particles a cloud holds: fluid (blood), fixed walls, tools, elastic solids (vessel).
+enum class CloudKind { Fluid, Solid, Tools, Elastic };
 
 // Fills a PointCloud2 (x, y, z float32 + per-kind fields, see README) with the particles of kind.
 void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud2& cloud);

@@ -27,7 +27,8 @@ struct RunSummary {
   std::size_t particles_left = 0;  // fluid particles that left the domain (removed, with events)
   int max_solver_iterations = 0;
   double max_density_error = 0.0;
-  std::size_t fluid = 0, wall = 0, dummy = 0;
+  std::size_t fluid = 0, solid = 0, wall = 0, dummy = 0;
+  std::size_t particles() const { return fluid + solid + wall + dummy; }
   bool completed = false;  // reached the duration
   std::string failure;     // non-empty if the simulation failed
   std::string stopped;     // non-empty if stopped early on request

@@ -82,7 +82,9 @@ class Stepper {
   bool advance(double dt, StepReport& report);
   void remove_escaped(StepReport& report);
   void build_neighbors(bool allow_reorder);
-  bool neighbors_still_valid() const;
+  // The largest distance a particle moved since the neighbour lists were built (infinite if a
+  // position is not finite); the lists stay valid while it is below half the skin.
+  double largest_displacement() const;
   int advance_solids(double dt);
   void move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls);
   void collide();
