@@ -22,6 +22,7 @@
   <arg name="rviz" default="false"/>
   <arg name="use_sim_time" default="true"/>
   <arg name="overrides" default="[]"/>             <!-- e.g. "['pressure.solver=cholmod']" -->
+  <arg name="cloud_rate" default="20"/>            <!-- Hz (wall clock) of clouds/* -->
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -30,6 +31,7 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="pose_source" value="$(arg pose_source)"/>
     <param name="world_frame" value="world"/>
+    <param name="cloud_rate" value="$(arg cloud_rate)"/>
     <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>
   </node>
 

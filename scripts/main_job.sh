@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# The main job: install, build and
-#  1. run the 2D dam break with mps_run, leaving in out/dam_break_2d/ ParaView frames
-#     (dam_break_2d.pvd + frames/*.vtu), probes.csv, events.csv, summary.yaml and a PNG plot of the
-#     probes (probes.png);
-#  2. run mps_sim_node headless on tool_press_2d in lock-step mode, its probe driven by the shipped
-#     bag test/data/bags/probe_press_topic.bag and its outputs recorded (record.launch), leaving in
-#     out/tool_press/: outputs.bag, wrench.csv, status.csv, events.csv, force.png (force against
-#     time, with the probe's height and the hydrostatic estimate), snapshot.png (the last clouds,
-#     fluid coloured by pressure), snapshot_0.85.png (during the hold) and the ROS logs (logs/).
-# Extra arguments go to mps_run.
+# The main job: install, build, and
+#  1. run mps_sim_node headless on the vessel scene (config/scenes/vessel.yaml: a blood-filled
+#     elastic vessel between a support and a jaw, the chapter's Fig. 10 at its size) in lock-step
+#     mode, the jaw driven by the shipped recorded trajectory test/data/bags/vessel_jaw_topic.bag,
+#     its outputs recorded (record.launch). Leaves in out/vessel/: outputs.bag, wrench.csv,
+#     status.csv, events.csv, force.png (jaw and support force against time, with the jaw's
+#     height), vessel_0.35.png (during the squeeze: side view of the wall coloured by von Mises
+#     stress, cross-section with the blood's pressure), vessel_last.png and the ROS logs (logs/).
+#     About 5 min on 2 cores (the 3D vessel runs at about 1/400 of real time, see README).
+#  2. run the 2D dam break with mps_run (about 30 s), leaving in out/dam_break_2d/ ParaView frames
+#     (dam_break_2d.pvd + frames/*.vtu), probes.csv, events.csv, summary.yaml and probes.png.
+# Extra arguments go to mps_run (part 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -18,14 +20,9 @@ export PATH="/usr/bin:$PATH"
 # OpenMP threads sleep instead of spinning when they wait: on a loaded 2-core machine spinning
 # makes 2 threads 10-100x slower than 1 (measured by mps_bench).
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
-OUT=out/dam_break_2d
-./build/devel/lib/mps_sim/mps_run config/scenes/dam_break_2d.yaml --out "$OUT" "$@"
-/usr/bin/python3 scripts/plot_probes.py "$OUT"
-echo "main job: open $OUT/dam_break_2d.pvd in ParaView, or look at $OUT/probes.png"
-
-# ---- 2. the ROS node: tool_press_2d in lock-step with the shipped pose bag ----------------------
-TP=out/tool_press
-BAG=test/data/bags/probe_press_topic.bag
+# ---- 1. the ROS node: the vessel scene in lock-step with the shipped pose bag ---------------------
+TP=out/vessel
+BAG=test/data/bags/vessel_jaw_topic.bag
 rm -rf "$TP"
 mkdir -p "$TP"
 set +u  # catkin's setup scripts read unset variables
@@ -64,13 +61,14 @@ jobs_started+=($!)
 wait_until 30 rosnode list || { cat "$TP/roscore.log"; echo "main job: roscore did not start"; exit 1; }
 # use_sim_time false: lock-step follows the pose stamps, not the clock; the node runs slower than
 # the bag, and rostopic (below) would block on a /clock that stops when the bag ends.
-roslaunch mps_sim tool_press.launch mode:=lockstep rviz:=false play:=false use_sim_time:=false \
+# cloud_rate 0.2 Hz (wall clock): one set of clouds per ~12 steps keeps the bag near 40 MB.
+roslaunch mps_sim vessel.launch mode:=lockstep rviz:=false play:=false use_sim_time:=false cloud_rate:=0.2 \
   > "$TP/node.log" 2>&1 &
 jobs_started+=($!)
 roslaunch mps_sim record.launch output:="$PWD/$TP/outputs.bag" > "$TP/record.log" 2>&1 &
 jobs_started+=($!)
 wait_until 120 sim_time_reached 0 || { cat "$TP/node.log"; echo "main job: no status from mps_sim_node"; exit 1; }
-wait_until 30 bash -c 'rostopic info /clouds/fluid | grep -q record_outputs' \
+wait_until 30 bash -c 'rostopic info /clouds/elastic | grep -q record_outputs' \
   || { cat "$TP/record.log"; echo "main job: rosbag record did not subscribe"; exit 1; }
 END=$(/usr/bin/python3 -c "import rosbag; b = rosbag.Bag('$BAG'); print(round(b.get_end_time() - b.get_start_time(), 6))")
 echo "main job: playing $BAG (${END} s of poses) into mps_sim_node (lock-step)"
@@ -84,5 +82,12 @@ stop_jobs
 trap - EXIT
 set +m
 /usr/bin/python3 scripts/bag_to_csv.py "$TP/outputs.bag"
-/usr/bin/python3 scripts/plot_node_run.py "$TP/outputs.bag" --poses "$BAG" --at 0.85
-echo "main job: mps_sim_node outputs in $TP/ (outputs.bag, wrench.csv, force.png, snapshot.png)"
+/usr/bin/python3 scripts/plot_vessel_run.py "$TP/outputs.bag" --poses "$BAG" --at 0.35
+echo "main job: mps_sim_node outputs in $TP/ (outputs.bag, wrench.csv, force.png, vessel_*.png)"
+
+# ---- 2. the engine alone: the 2D dam break with mps_run -----------------------------------------
+OUT=out/dam_break_2d
+./build/devel/lib/mps_sim/mps_run config/scenes/dam_break_2d.yaml --out "$OUT" "$@"
+/usr/bin/python3 scripts/plot_probes.py "$OUT"
+echo "main job: open $OUT/dam_break_2d.pvd in ParaView, or look at $OUT/probes.png"
+

@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import rosbag  # noqa: E402
 
-CLOUDS = ("fluid", "solid", "tools")
+CLOUDS = ("fluid", "solid", "tools", "elastic")
 
 
 def cloud_array(msg):

@@ -59,6 +59,7 @@ effects:
   - {type: contact}
 probes:
   - {type: max_displacement, name: wall_deflection, material: wall}
+  - {type: max_displacement, name: wall_bulge, material: wall, axis: z}
   - {type: tool_wrench, name: jaw, tool: jaw}
   - {type: tool_wrench, name: support, tool: support}
   - {type: pressure_at, name: blood_pressure, point: [0.0335, 0.0, 0.0]}

@@ -190,10 +190,11 @@ class ToolWrench : public Probe {
 };
 
 // The largest displacement |x - x0| of a material's particles from where the scene put them (the
-// peak deflection of a vessel wall), or its largest component along -axis or +axis.
+// peak deflection of a vessel wall), or with an axis the largest |x - x0| along it (a bulge).
 class MaxDisplacement : public Probe {
  public:
-  MaxDisplacement(std::string name, Index material) : name_(std::move(name)), material_(material) {}
+  MaxDisplacement(std::string name, Index material, int axis)
+      : name_(std::move(name)), material_(material), axis_(axis) {}
   std::vector<std::string> columns() const override { return {name_}; }
   void sample(const World& w, const Stepper&, const StepReport&,
               std::vector<double>& out) const override {
@@ -201,8 +202,9 @@ class MaxDisplacement : public Probe {
     const auto& x0 = p.vector_field(kInitialPosition);
     double v = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.material[i] == material_)
-        v = std::max(v, w.domain.displacement(x0[i], p.position[i]).norm());
+      if (p.material[i] != material_) continue;
+      const Vec3 u = w.domain.displacement(x0[i], p.position[i]);
+      v = std::max(v, axis_ < 0 ? u.norm() : std::abs(u[axis_]));
     }
     out.push_back(v);
   }
@@ -210,6 +212,7 @@ class MaxDisplacement : public Probe {
  private:
   std::string name_;
   Index material_;
+  int axis_;  // -1: the norm
 };
 
 }  // namespace
@@ -244,8 +247,9 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w) {
     return std::make_unique<ParticleCount>(name, material_of(p, w, true));
   }
   if (type == "max_displacement") {
-    p.expect_keys({"type", "name", "material"});
-    return std::make_unique<MaxDisplacement>(name, material_of(p, w, true));
+    p.expect_keys({"type", "name", "material", "axis"});
+    return std::make_unique<MaxDisplacement>(name, material_of(p, w, true),
+                                             p.has("axis") ? axis_of(p, d) : -1);
   }
   if (type == "tool_wrench") {
     p.expect_keys({"type", "name", "tool"});

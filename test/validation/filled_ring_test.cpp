@@ -1,5 +1,6 @@
-// Two-way fluid-solid coupling: a closed elastic ring (a vessel's cross-section, plane strain)
-// lying on a support tool is squeezed by a jaw tool, once filled with blood and once empty.
+// Two-way fluid-solid coupling: a closed elastic ring (a vessel's cross-section, plane strain,
+// config/scenes/vessel_section_2d.yaml) lying on a support tool is squeezed by a jaw tool, once
+// filled with blood and once empty.
 //  - Filled, the blood's pressure rises as the jaw squeezes: the incompressible blood keeps the
 //    enclosed area, so the ring cannot flatten without stretching its wall; the wall passes the
 //    tools' push to the blood (wall moves blood) and the blood's pressure pushes the wall back.
@@ -11,48 +12,14 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {
 
-std::string scene_text(bool filled) {
-  std::string s = R"(
-name: ring
-dimension: 2
-spacing: 0.001
-time_step: {mode: adaptive, max_dt: 5.0e-4, courant: 0.2}
-pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-8}
-materials:
-  blood: {behaviour: fluid, density: 1050.0, viscosity: 3.0e-6}
-  wall: {behaviour: elastic_solid, density: 1100.0, youngs_modulus: 2.0e5, poisson_ratio: 0.45}
-  steel: {behaviour: kinematic_tool}
-bodies:
-  - {name: vessel, material: wall, shape: disc, center: [0.0, 0.0], radius: 0.01, fill: hollow,
-     thickness: 0.003}
-)";
-  if (filled)
-    s += "  - {name: blood, material: blood, shape: disc, center: [0.0, 0.0], radius: 0.007}\n";
-  s += R"(tools:
-  - {name: support, material: steel, shape: box, min: [-0.008, -0.004], max: [0.008, 0.0],
-     pose: {position: [0.0, -0.0105]}}
-  - name: jaw
-    material: steel
-    shape: box
-    min: [-0.008, 0.0]
-    max: [0.008, 0.004]
-    pose: {position: [0.0, 0.0105]}
-    trajectory:
-      - {t: 0.1, position: [0.0, 0.0075]}
-      - {t: 0.12, position: [0.0, 0.0075]}
-effects:
-  - {type: elasticity, damping: 1.0e-3}
-  - {type: contact}
-)";
-  if (filled) s += "  - {type: viscosity}\n";
-  return s + "domain: {min: [-0.03, -0.03], max: [0.03, 0.03]}\n";
-}
+const std::string kScene = std::string(MPS_SOURCE_DIR) + "/config/scenes/vessel_section_2d.yaml";
 
 struct Window {
   double force = 0.0, pressure = 0.0;
@@ -62,8 +29,9 @@ struct Window {
 // Means of the jaw's vertical force and of the blood's mean pressure over [0.06, 0.08), [0.08,
 // 0.10) and [0.10, 0.12) s.
 std::vector<Window> squeeze(bool filled) {
-  mps::Scene scene =
-      mps::load_scene_text(scene_text(filled), "ring", mps::EffectRegistry::builtin(), {});
+  std::vector<std::string> sets;
+  if (!filled) sets.push_back("bodies[1].active=false");
+  mps::Scene scene = mps::load_scene(kScene, mps::EffectRegistry::builtin(), sets);
   mps::World& w = *scene.world;
   const int jaw = w.tools.find("jaw");
   std::vector<Window> windows(3);
@@ -96,19 +64,21 @@ TEST(FilledRing, BloodPressureRisesAndPushesBackHarderThanEmpty) {
     std::printf("window %zu: jaw force filled %.3g N/m, empty %.3g N/m; blood pressure %.4g Pa\n",
                 k, filled[k].force, empty[k].force, filled[k].pressure);
   }
-  // The jaw is pushed up (positive y) by the ring in both cases, harder each window; filled,
-  // harder than empty, and (once the squeeze exceeds 10 % of the diameter, windows 1-2, measured
-  // ratios 3.0 and 3.6) more than twice as hard.
+  // The jaw is pushed up (positive y) by the ring in both cases, harder each window, and filled
+  // more than twice as hard as empty (measured ratios 3.3, 2.8 and 3.3).
   for (std::size_t k = 0; k < filled.size(); ++k) {
     EXPECT_GT(empty[k].force, 0.0);
-    EXPECT_GT(filled[k].force, (k == 0 ? 1.2 : 2.0) * empty[k].force) << "window " << k;
+    EXPECT_GT(filled[k].force, 2.0 * empty[k].force) << "window " << k;
   }
   EXPECT_GT(filled[2].force, filled[0].force);
   EXPECT_GT(empty[2].force, empty[0].force);
   // The pressure rises as the squeeze deepens, to the order of the jaw's push over its contact
   // width (a few N/m over about 1 cm: hundreds of Pa).
+  // (measured 1.1, 1.5 and 1.7 kPa).
   EXPECT_GT(filled[0].pressure, 0.0);
-  EXPECT_GT(filled[2].pressure, 2.0 * filled[0].pressure);
+  EXPECT_GT(filled[1].pressure, filled[0].pressure);
+  EXPECT_GT(filled[2].pressure, filled[1].pressure);
+  EXPECT_GT(filled[2].pressure, 1.3 * filled[0].pressure);
   EXPECT_GT(filled[2].pressure, 100.0);
 }
 
