@@ -52,8 +52,11 @@ tools:
       - {t: 0.3, position: [0.0335, 0.003, 0.0]}
       - {t: 0.4, position: [0.0335, 0.003, 0.0]}
       - {t: 0.6, position: [0.0335, 0.009, 0.0]}
+# No gravity: in the body the vessel lies on tissue, and the blood's weight (0.07 N) is small
+# against the tools' push. (With gravity this vessel, held only at its ends, sags and sloshes in
+# its 30 Hz bending mode, and blood squeezes through the staircase lattice wall at the end caps:
+# a known weakness, see README.)
 effects:
-  - {type: gravity, g: [0.0, -9.81, 0.0]}
   - {type: viscosity}
   - {type: elasticity, anchors: [clamp], damping: 2.0e-3}
   - {type: contact}

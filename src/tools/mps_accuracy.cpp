@@ -25,13 +25,18 @@
 // Problems (one function each; add a new one to problems()):
 //   hydrostatic_2d  config/scenes/hydrostatic_2d.yaml, 1 s: relative error of the pressure at
 //                   mid depth (0.25, 0.25), averaged over the second half of the run, vs rho g h.
+//   vessel_force, vessel_deflection
+//                   config/scenes/vessel_section_2d.yaml, 0.12 s: relative error of the jaw's force
+//                   and of the wall's peak displacement in the hold, against a run at l0 = 0.5 mm;
+//                   dials of their own (vessel_dials(): spacing, dt, elastic sub-step, tolerance);
+//                   not in --quick (the reference takes about two minutes).
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
 //                   DIR/reference_dam_break_2d_l0_0.00625.csv (rerun if its settings change).
 //
-// Dials (the table in dial_settings(); baseline l0 = 0.025 m, dt = 1 ms, cg + incomplete Cholesky,
-// tolerance 1e-8, as in the scene files):
+// Dials of the first two (the table in dial_settings(); baseline l0 = 0.025 m, dt = 1 ms, cg +
+// incomplete Cholesky, tolerance 1e-8, as in the scene files):
 //   spacing    0.05, 0.025, 0.0125 m with dt scaled with l0 (constant Courant number)
 //   dt         2e-3, 1e-3, 5e-4 s at l0 = 0.025 m
 //   solver     cholmod (direct); cg + jacobi; cg + incomplete_cholesky (tolerance 1e-8)
@@ -55,9 +60,9 @@
 #include <string>
 #include <vector>
 
-#include "scenes_dir.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/simulation_run.hpp"
+#include "scenes_dir.hpp"
 
 namespace {
 
@@ -85,7 +90,8 @@ struct Setting {
   std::string solver = "cg";
   std::string preconditioner = "incomplete_cholesky";
   double tolerance = 1e-8;
-  bool quick = false;  // part of the --quick subset
+  std::vector<std::string> extra;  // scene-specific overrides of a problem's own dials
+  bool quick = false;              // part of the --quick subset
 
   std::string solver_label() const {
     return solver == "cholmod" ? "cholmod" : "cg+" + preconditioner;
@@ -98,6 +104,7 @@ struct Setting {
       o.push_back("pressure.preconditioner=" + preconditioner);
       o.push_back("pressure.tolerance=" + fmt(tolerance, "%.12g"));
     }
+    o.insert(o.end(), extra.begin(), extra.end());
     return o;
   }
 };
@@ -377,20 +384,147 @@ Outcome dam_break_2d(const Setting& setting, Context& ctx) {
   return o;
 }
 
+// (c) The vessel's cross-section (vessel_section_2d.yaml: a blood-filled elastic ring squeezed
+// 3 mm by a jaw in 0.1 s, then held): the jaw's force and the wall's peak displacement, each
+// averaged over the hold t in [0.10, 0.12] s, relative to a finely resolved run. Dials of its
+// own: spacing (dt scaled), dt, the elastic sub-step (elasticity.courant) and the CG tolerance.
+constexpr double kVesselDuration = 0.12, kHoldStart = 0.10;
+const std::string kVesselScene = "/vessel_section_2d.yaml";
+
+Setting vessel_baseline() {
+  Setting s;
+  s.spacing = 0.001;
+  s.dt = 5e-4;
+  s.preconditioner = "jacobi";
+  s.extra = {"effects[0].courant=0.5"};
+  return s;
+}
+
+std::vector<Setting> vessel_dials() {
+  std::vector<Setting> t;
+  auto add = [&](const std::string& dial, const std::string& value, Setting s) {
+    s.dial = dial;
+    s.value = value;
+    t.push_back(std::move(s));
+  };
+  for (double l0 : {0.0015, 0.001, 0.00075}) {
+    Setting s = vessel_baseline();
+    s.spacing = l0;
+    s.dt = vessel_baseline().dt * l0 / vessel_baseline().spacing;
+    add("spacing", fmt(l0), s);
+  }
+  for (double dt : {1e-3, 5e-4, 2.5e-4}) {
+    Setting s = vessel_baseline();
+    s.dt = dt;
+    add("dt", fmt(dt), s);
+  }
+  for (double c : {0.25, 0.5, 0.7}) {
+    Setting s = vessel_baseline();
+    s.extra = {"effects[0].courant=" + fmt(c)};
+    add("substep", "elastic courant " + fmt(c), s);
+  }
+  {
+    // The choice sub-cycling avoids: the whole simulation at the elastic step (0.5 l0 / c_p with
+    // c_p = 26.6 m/s for this wall), one sub-step per fluid step.
+    Setting s = vessel_baseline();
+    s.dt = 1.875e-5;
+    add("substep", "none: fluid dt = elastic dt", s);
+  }
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
+    Setting s = vessel_baseline();
+    s.tolerance = tol;
+    add("tolerance", fmt(tol) + " (jacobi)", s);
+  }
+  return t;
+}
+
+struct HoldMeans {
+  double force = kNaN, deflection = kNaN;
+};
+
+HoldMeans hold_means(const Simulated& s) {
+  const std::size_t f = column(s, "jaw_fy"), d = column(s, "wall_deflection");
+  HoldMeans m{0.0, 0.0};
+  long n = 0;
+  for (const auto& row : s.rows) {
+    if (row[0] < kHoldStart - 1e-12) continue;
+    m.force += row[f];
+    m.deflection += row[d];
+    ++n;
+  }
+  if (n == 0) return {};
+  m.force /= n;
+  m.deflection /= n;
+  return m;
+}
+
+// Runs shared by the two vessel problems (and the reference), keyed by their overrides.
+const Simulated& vessel_run(const Setting& setting, Context& ctx) {
+  static std::map<std::string, Simulated> cache;
+  auto ov = setting.overrides();
+  ov.push_back("output.probe_every=1");
+  std::string key;
+  for (const auto& o : ov) key += o + ";";
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    it =
+        cache.emplace(key, simulate(ctx, ctx.scenes_dir + kVesselScene, ov, kVesselDuration)).first;
+  }
+  return it->second;
+}
+
+Setting vessel_reference_setting() {
+  Setting s = vessel_baseline();
+  s.spacing = 0.0005;
+  s.dt = 1.25e-4;
+  s.extra = {"effects[0].courant=0.25"};
+  return s;
+}
+
+Outcome vessel_section(const Setting& setting, Context& ctx, bool force) {
+  const Simulated& ref_run = vessel_run(vessel_reference_setting(), ctx);
+  if (!ref_run.summary.failure.empty()) {
+    throw std::runtime_error("vessel reference run failed: " + ref_run.summary.failure);
+  }
+  const HoldMeans ref = hold_means(ref_run);
+  const Simulated& s = vessel_run(setting, ctx);
+  Outcome o = finish(s, kVesselDuration);
+  const HoldMeans m = hold_means(s);
+  o.reference = std::string("converged run l0=0.0005, dt 1.25e-4, elastic courant 0.25 (") +
+                (force ? "jaw force " + fmt(ref.force, "%.4g") + " N/m"
+                       : "wall deflection " + fmt(1e3 * ref.deflection, "%.4g") + " mm") +
+                "); relative error of the mean over the hold t in [0.10, 0.12] s";
+  if (o.status == "ok") {
+    o.error = force ? std::abs(m.force - ref.force) / std::abs(ref.force)
+                    : std::abs(m.deflection - ref.deflection) / ref.deflection;
+  }
+  return o;
+}
+Outcome vessel_force(const Setting& s, Context& ctx) {
+  return vessel_section(s, ctx, true);
+}
+Outcome vessel_deflection(const Setting& s, Context& ctx) {
+  return vessel_section(s, ctx, false);
+}
+
 struct Problem {
   std::string name;
   double velocity_scale;  // U of the Courant number U dt / l0
   Outcome (*run)(const Setting&, Context&);
+  std::vector<Setting> (*dials)();
 };
 
 std::vector<Problem> problems() {
   const double u = std::sqrt(2.0 * kG * 0.5);
-  return {{"hydrostatic_2d", u, &hydrostatic_2d}, {"dam_break_2d", u, &dam_break_2d}};
+  const double jaw = 0.03;  // m/s, the vessel section's jaw
+  return {{"hydrostatic_2d", u, &hydrostatic_2d, &dial_settings},
+          {"dam_break_2d", u, &dam_break_2d, &dial_settings},
+          {"vessel_force", jaw, &vessel_force, &vessel_dials},
+          {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials}};
 }
 
 // ---- main
 // -------------------------------------------------------------------------------------------
-
 
 std::string csv_text(std::string s) {
   std::replace(s.begin(), s.end(), '"', '\'');
@@ -453,16 +587,21 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::vector<Setting> settings;
-  for (const auto& s : dial_settings()) {
-    if (!quick || s.quick) settings.push_back(s);
-  }
+  const auto settings_of = [&](const Problem& p) {
+    std::vector<Setting> out;
+    for (const auto& s : p.dials()) {
+      if (!quick || s.quick) out.push_back(s);
+    }
+    return out;
+  };
   if (list) {
-    for (const auto& p : all_problems) std::printf("problem %s\n", p.name.c_str());
-    for (const auto& s : settings) {
-      std::printf("dial %-9s %-28s", s.dial.c_str(), s.value.c_str());
-      for (const auto& o : s.overrides()) std::printf(" --set %s", o.c_str());
-      std::printf("\n");
+    for (const auto& p : all_problems) {
+      std::printf("problem %s\n", p.name.c_str());
+      for (const auto& s : settings_of(p)) {
+        std::printf("  dial %-9s %-28s", s.dial.c_str(), s.value.c_str());
+        for (const auto& o : s.overrides()) std::printf(" --set %s", o.c_str());
+        std::printf("\n");
+      }
     }
     return 0;
   }
@@ -484,9 +623,8 @@ int main(int argc, char** argv) {
   csv << "problem,dial,value,solver,tolerance,spacing,dt,courant,error,error_reference,"
          "wall_time_per_sim_second,particles,cpu_time_per_sim_second,status\n";
 
-  std::fprintf(stderr, "mps_accuracy: %s, %zu dial settings, %d OpenMP thread(s), scenes in %s\n",
-               quick ? "quick" : "full", settings.size(), omp_get_max_threads(),
-               ctx.scenes_dir.c_str());
+  std::fprintf(stderr, "mps_accuracy: %s, %d OpenMP thread(s), scenes in %s\n",
+               quick ? "quick" : "full", omp_get_max_threads(), ctx.scenes_dir.c_str());
   const auto t_all = Clock::now();
   int failures = 0;
   std::printf("%-15s %-9s %-28s %12s %12s %9s\n", "problem", "dial", "value", "error", "wall/sim-s",
@@ -494,7 +632,7 @@ int main(int argc, char** argv) {
   for (const auto& problem : all_problems) {
     if (!only.empty() && std::find(only.begin(), only.end(), problem.name) == only.end()) continue;
     std::map<std::string, Outcome> done;  // settings shared between dials run once
-    for (const auto& s : settings) {
+    for (const auto& s : settings_of(problem)) {
       std::string key;
       for (const auto& o : s.overrides()) key += o + ";";
       auto it = done.find(key);

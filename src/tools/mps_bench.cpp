@@ -7,8 +7,9 @@
 // For each scene and particle spacing l0 it loads the scene (time_step.dt scaled with l0, so the
 // Courant number stays that of the scene file), takes a few untimed warm-up steps, then times N
 // steps and prints: particles, steps/s, particle-steps/s, real-time factor, the split of the time
-// over the stepper's phases (neighbours, explicit terms, PPE assembly, PPE solve, correction,
-// output) in % and in microseconds per particle-step, and the memory per particle.
+// over the stepper's phases (neighbours, explicit terms, elastic sub-steps, PPE assembly, PPE
+// solve, correction, output) in % and in microseconds per particle-step, and the memory per
+// particle.
 //
 // Definitions (also printed under the table):
 //   * stepping time is measured around Stepper::step(); the phase times are the stepper's own
@@ -56,10 +57,10 @@
 #include <string>
 #include <vector>
 
-#include "scenes_dir.hpp"
 #include "mps_sim/io/vtu_writer.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/stepper.hpp"
+#include "scenes_dir.hpp"
 
 namespace {
 
@@ -176,7 +177,6 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
   return true;
 }
 
-
 // ---- memory
 // ---------------------------------------------------------------------------------------
 
@@ -207,7 +207,8 @@ struct CaseResult {
   long steps = 0;
   double sim_time = 0;   // simulated s of the timed steps
   double step_wall = 0;  // s in Stepper::step over the timed steps
-  double neighbors = 0, explicit_terms = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0;
+  double neighbors = 0, explicit_terms = 0, solids = 0, ppe_assembly = 0, ppe_solve = 0,
+         correction = 0;
   double output = 0;      // amortised output time over the timed steps (s)
   double frame_time = 0;  // one VTU frame (s)
   double probe_time = 0;  // one probe sampling (s)
@@ -290,6 +291,7 @@ CaseResult run_case(const CaseSpec& spec, const Options& o, double target_second
     const mps::PhaseTimes& after = stepper.total_phase_times();
     r.neighbors = after.neighbors - before.neighbors;
     r.explicit_terms = after.explicit_terms - before.explicit_terms;
+    r.solids = after.solids - before.solids;
     r.ppe_assembly = after.ppe_assembly - before.ppe_assembly;
     r.ppe_solve = after.ppe_solve - before.ppe_solve;
     r.correction = after.correction - before.correction;
@@ -377,8 +379,8 @@ CaseResult run_isolated(const CaseSpec& spec, const Options& o, double target,
 
 struct Derived {
   double wall, steps_per_s, psteps_per_s, rtf, other;
-  double pct[7];  // neighbors, explicit, assembly, solve, correction, output, other
-  double us[7];   // microseconds per particle-step, same order
+  double pct[8];  // neighbors, explicit, solids, assembly, solve, correction, output, other
+  double us[8];   // microseconds per particle-step, same order
   double us_total;
   double bpp_load, bpp_peak, bpp_est, peak_mb;
 };
@@ -389,12 +391,12 @@ Derived derive(const CaseResult& r) {
   d.steps_per_s = r.steps / d.wall;
   d.psteps_per_s = double(r.particles) * r.steps / d.wall;
   d.rtf = r.sim_time / d.wall;
-  d.other = std::max(0.0, r.step_wall - (r.neighbors + r.explicit_terms + r.ppe_assembly +
-                                         r.ppe_solve + r.correction));
-  const double parts[7] = {r.neighbors,  r.explicit_terms, r.ppe_assembly, r.ppe_solve,
-                           r.correction, r.output,         d.other};
+  d.other = std::max(0.0, r.step_wall - (r.neighbors + r.explicit_terms + r.solids +
+                                         r.ppe_assembly + r.ppe_solve + r.correction));
+  const double parts[8] = {r.neighbors, r.explicit_terms, r.solids, r.ppe_assembly,
+                           r.ppe_solve, r.correction,     r.output, d.other};
   const double ps = double(r.particles) * r.steps;
-  for (int k = 0; k < 7; ++k) {
+  for (int k = 0; k < 8; ++k) {
     d.pct[k] = 100.0 * parts[k] / d.wall;
     d.us[k] = 1e6 * parts[k] / ps;
   }
@@ -421,7 +423,8 @@ void print_tables(const std::vector<CaseResult>& results) {
                 d.psteps_per_s, d.rtf, r.max_iterations, d.peak_mb, d.bpp_load, d.bpp_peak,
                 d.bpp_est);
   }
-  static const char* names[7] = {"nbr", "expl", "ppe_asm", "ppe_sol", "corr", "output", "other"};
+  static const char* names[8] = {"nbr",     "expl", "solids", "ppe_asm",
+                                 "ppe_sol", "corr", "output", "other"};
   std::printf("\nphase split: %% of wall | microseconds per particle-step\n");
   std::printf("%-15s %8s ", "scene", "l0");
   for (const char* n : names) std::printf("%7s%% ", n);
@@ -449,8 +452,9 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
   if (!out) throw std::runtime_error(path + ": cannot write CSV");
   out << "scene,dimension,spacing,dt,particles,fluid,steps,threads,sim_time_s,wall_s,steps_per_s,"
          "particle_steps_per_s,real_time_factor,max_solver_iterations,rollbacks,"
-         "pct_neighbors,pct_explicit,pct_ppe_assembly,pct_ppe_solve,pct_correction,pct_output,"
-         "pct_other,us_neighbors,us_explicit,us_ppe_assembly,us_ppe_solve,us_correction,"
+         "pct_neighbors,pct_explicit,pct_solids,pct_ppe_assembly,pct_ppe_solve,pct_correction,pct_"
+         "output,"
+         "pct_other,us_neighbors,us_explicit,us_solids,us_ppe_assembly,us_ppe_solve,us_correction,"
          "us_output,us_other,us_total,vtu_frame_s,peak_rss_mib,bytes_per_particle_load,"
          "bytes_per_particle_peak,bytes_per_particle_estimate,status\n";
   for (const auto& r : results) {
@@ -458,7 +462,7 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
       std::string e = r.error;
       std::replace(e.begin(), e.end(), '"', '\'');
       out << (r.scene[0] ? r.scene : "?") << "," << r.dimension << "," << r.spacing
-          << std::string(33, ',') << "\"failed: " << e << "\"\n";
+          << std::string(35, ',') << "\"failed: " << e << "\"\n";
       continue;
     }
     const Derived d = derive(r);
