@@ -108,6 +108,23 @@ TEST(SceneErrors, EffectWithUnknownParameter) {
                "unknown key");
 }
 
+TEST(SceneErrors, ElasticSolidValues) {
+  // Poisson's ratio 0.5 (incompressible: no finite Lame lambda), a missing Young's modulus, an
+  // elastic body without the elasticity effect, an anchor that is not a fixed wall.
+  expect_error(with_line(7, "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, "
+                            "poisson_ratio: 0.5}"),
+               "bad.yaml:7: materials.tank.poisson_ratio", "(-1, 0.5)");
+  expect_error(with_line(7, "  tank: {behaviour: elastic_solid, density: 1100, poisson_ratio: 0.3}"),
+               "bad.yaml:7: materials.tank.youngs_modulus", "missing required key");
+  // The tank made an elastic solid (a hollow elastic body needs its thickness).
+  std::string elastic = with_line(
+      7, "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, poisson_ratio: 0.3}");
+  elastic.replace(elastic.find("fill: hollow,"), 13, "fill: hollow, thickness: 0.1,");
+  expect_error(elastic, "bad.yaml", "list the elasticity effect");
+  expect_error(elastic + "  - {type: elasticity, anchors: [water]}\n",
+               "bad.yaml:14: effects[1].anchors", "must be a fixed_wall");
+}
+
 // Caps this process's address space while alive, so that a loader that allocated the scene
 // instead of refusing it would get std::bad_alloc (a failed test) instead of exhausting memory.
 class AddressSpaceCap {
