@@ -61,6 +61,7 @@ mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
 mps_add_test(validation_cantilever validation test/validation/cantilever_test.cpp TIMEOUT 300)
 mps_add_test(validation_filled_ring validation test/validation/filled_ring_test.cpp TIMEOUT 300)
+mps_add_test(validation_viscoelastic_shear_wave validation test/validation/viscoelastic_shear_wave_test.cpp TIMEOUT 300)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
 foreach(t validation_cantilever validation_filled_ring unit_contact)
   if(TARGET ${t})

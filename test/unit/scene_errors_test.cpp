@@ -111,14 +111,17 @@ TEST(SceneErrors, EffectWithUnknownParameter) {
 TEST(SceneErrors, ElasticSolidValues) {
   // Poisson's ratio 0.5 (incompressible: no finite Lame lambda), a missing Young's modulus, an
   // elastic body without the elasticity effect, an anchor that is not a fixed wall.
-  expect_error(with_line(7, "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, "
-                            "poisson_ratio: 0.5}"),
+  expect_error(with_line(7,
+                         "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, "
+                         "poisson_ratio: 0.5}"),
                "bad.yaml:7: materials.tank.poisson_ratio", "(-1, 0.5)");
-  expect_error(with_line(7, "  tank: {behaviour: elastic_solid, density: 1100, poisson_ratio: 0.3}"),
-               "bad.yaml:7: materials.tank.youngs_modulus", "missing required key");
+  expect_error(
+      with_line(7, "  tank: {behaviour: elastic_solid, density: 1100, poisson_ratio: 0.3}"),
+      "bad.yaml:7: materials.tank.youngs_modulus", "missing required key");
   // The tank made an elastic solid (a hollow elastic body needs its thickness).
   std::string elastic = with_line(
-      7, "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, poisson_ratio: 0.3}");
+      7,
+      "  tank: {behaviour: elastic_solid, density: 1100, youngs_modulus: 1e5, poisson_ratio: 0.3}");
   elastic.replace(elastic.find("fill: hollow,"), 13, "fill: hollow, thickness: 0.1,");
   expect_error(elastic, "bad.yaml", "list the elasticity effect");
   expect_error(elastic + "  - {type: elasticity, anchors: [water]}\n",

@@ -1,0 +1,122 @@
+#include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mps_sim/mps/kernel.hpp"
+
+namespace mps {
+
+namespace {
+constexpr int kRow[6] = {0, 1, 2, 0, 0, 1};
+constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
+}  // namespace
+
+std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
+  params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
+                      "modulus", "materials"});
+  const std::string model = params.text("model");
+  const double lambda = params.positive("relaxation_time");
+  const double mu0 = params.positive("polymer_viscosity");
+  std::unique_ptr<ConstitutiveModel> m;
+  if (model == "ucm") {
+    m = std::make_unique<UpperConvectedMaxwell>(lambda, mu0);
+  } else if (model == "giesekus") {
+    const double alpha = params.number("alpha");
+    if (!(alpha >= 0.0 && alpha <= 1.0)) params.fail("alpha", "must lie in [0, 1]");
+    m = std::make_unique<GiesekusModel>(lambda, alpha, mu0);
+  } else if (model == "larson") {
+    const double zeta = params.number("zeta");
+    if (!(zeta >= 0.0 && zeta <= 1.0)) params.fail("zeta", "must lie in [0, 1]");
+    m = std::make_unique<LarsonModel>(lambda, zeta, params.positive("modulus"), mu0);
+  } else {
+    params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus or larson)");
+  }
+  std::vector<char> carries(world.materials.size(), 0);
+  const auto names = params.names("materials");
+  for (std::size_t k = 0; k < world.materials.size(); ++k) {
+    carries[k] = names.empty() && world.materials[k].behaviour == Behaviour::Fluid;
+  }
+  for (const auto& n : names) {
+    const Index k = world.material_index(n);
+    if (k < 0) params.fail("materials", "unknown material '" + n + "'");
+    if (world.materials[k].behaviour != Behaviour::Fluid) {
+      params.fail("materials", "material '" + n + "' is not a fluid");
+    }
+    carries[k] = 1;
+  }
+  return std::make_unique<ViscoelasticStress>(world, std::move(m), mu0, std::move(carries));
+}
+
+ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
+                                       double mu0, std::vector<char> carries_stress)
+    : model_(std::move(model)), mu0_(mu0), carries_(std::move(carries_stress)) {
+  for (const char* f : kFields) world.particles.add_scalar_field(f, 0.0);
+}
+
+Mat3 ViscoelasticStress::stress(const Particles& p, std::size_t i) {
+  Mat3 t;
+  for (int c = 0; c < 6; ++c) {
+    const double v = p.scalar_field(kFields[c])[i];
+    t(kRow[c], kCol[c]) = v;
+    t(kCol[c], kRow[c]) = v;
+  }
+  return t;
+}
+
+void ViscoelasticStress::store(Particles& p, std::size_t i, const Mat3& tau) const {
+  for (int c = 0; c < 6; ++c) p.scalar_field(kFields[c])[i] = tau(kRow[c], kCol[c]);
+}
+
+void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
+  World& w = ctx.world;
+  auto& p = w.particles;
+  const auto n = static_cast<Index>(p.size());
+  const double re = w.re_gradient();
+  const double coef = w.dimension() / w.reference.n0_gradient;
+  tau_.resize(n);
+  next_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) tau_[i] = carries(p, i) ? stress(p, i) : Mat3::Zero();
+
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    if (!carries(p, i)) continue;
+    Mat3 grad_u = Mat3::Zero();  // L_ab = d u_a / d x_b (Eq. 38)
+    Vec3 div = Vec3::Zero();     // (div tau)_a = d tau_ab / d x_b (Eq. 32)
+    for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
+      const Index j = *jp;
+      if (p.kind[j] == ParticleKind::Dummy) continue;
+      const Vec3 r = w.domain.displacement(p.position[i], p.position[j]);
+      const double r2 = r.squaredNorm();
+      const double wij = weight(std::sqrt(r2), re);
+      if (wij <= 0.0) continue;
+      const Vec3 e = (wij / r2) * r;
+      grad_u += (p.velocity[j] - p.velocity[i]) * e.transpose();
+      if (carries(p, j)) div += (tau_[j] - tau_[i]) * e;
+    }
+    grad_u *= coef;
+    if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
+    acc[i] += coef * div / w.materials[p.material[i]].density;
+    next_[i] = rk4_step(*model_, tau_[i], grad_u, ctx.dt);
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (carries(p, i)) store(p, i, next_[i]);
+  }
+}
+
+TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
+  TimeStepLimit limit;
+  limit.reason = "viscoelastic";
+  const double lambda = model_->relaxation_time();
+  limit.dt = 0.5 * lambda;
+  for (std::size_t k = 0; k < world.materials.size(); ++k) {
+    if (!carries_[k]) continue;
+    const double wave = std::sqrt(mu0_ / (lambda * world.materials[k].density));
+    limit.dt = std::min(limit.dt, 0.5 * world.spacing / wave);
+  }
+  return limit;
+}
+
+}  // namespace mps
