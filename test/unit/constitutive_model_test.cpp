@@ -63,6 +63,40 @@ TEST(ConstitutiveLimits, GiesekusAndLarsonReduceToUcm) {
   }
 }
 
+TEST(PhanThienTanner, ReducesToUcmAndMatchesItsSteadyShear) {
+  // epsilon -> 0 is UCM.
+  const UpperConvectedMaxwell ucm(kLambda, kMu0);
+  const PhanThienTannerModel ptt0(kLambda, 0.0, kMu0);
+  for (const Mat3& L : {shear(3.0), extension(0.6)}) {
+    const Mat3 ref = homogeneous_stress(ucm, L, 1.0, 1000);
+    EXPECT_LT((homogeneous_stress(ptt0, L, 1.0, 1000) - ref).norm(), 1e-12 * ref.norm());
+  }
+  // Steady simple shear of the linear PTT model (xi = 0): tau_xy = mu0 g / f,
+  // tau_xx = 2 mu0 lambda g^2 / f^2, tau_yy = 0, with f the root > 1 of
+  // f^3 - f^2 - 2 epsilon (lambda g)^2 = 0 (from f = 1 + epsilon lambda tau_xx / mu0), found here
+  // by Newton's method: an answer independent of the ODE integration.
+  const double eps = 0.25, g = 6.0, wi = kLambda * g;
+  double f = 2.0;
+  for (int k = 0; k < 50; ++k) f -= (f * f * f - f * f - 2 * eps * wi * wi) / (3 * f * f - 2 * f);
+  const Mat3 steady =
+      homogeneous_stress(PhanThienTannerModel(kLambda, eps, kMu0), shear(g), 20.0, 40000);
+  EXPECT_NEAR(steady(0, 1), kMu0 * g / f, 1e-6 * kMu0 * g);
+  EXPECT_NEAR(steady(0, 0), 2 * kMu0 * kLambda * g * g / (f * f), 1e-6 * kMu0 * kLambda * g * g);
+  EXPECT_NEAR(steady(1, 1), 0.0, 1e-9);
+}
+
+TEST(ConstitutiveLimits, ExtensionalHardeningOrdersTheModels) {
+  // Steady uniaxial extension at Weissenberg number 2 (beyond UCM's 0.5 blow-up): the first
+  // normal stress difference of PTT (epsilon 0.01) exceeds Giesekus' (alpha 0.1), which is what
+  // lets a PTT thread spin longer.
+  const double rate = 4.0;
+  const Mat3 gie =
+      homogeneous_stress(GiesekusModel(kLambda, 0.1, kMu0), extension(rate), 10.0, 40000);
+  const Mat3 ptt =
+      homogeneous_stress(PhanThienTannerModel(kLambda, 0.01, kMu0), extension(rate), 10.0, 40000);
+  EXPECT_GT(ptt(0, 0) - ptt(1, 1), 2.0 * (gie(0, 0) - gie(1, 1)));
+}
+
 TEST(ConstitutiveLimits, NonlinearTermsThinTheShearStress) {
   // Giesekus (alpha > 0) and Larson (zeta > 0) shear-thin: at a Weissenberg number of 3 their
   // steady shear stress lies below UCM's mu0 * rate, and Giesekus has a negative second normal

@@ -28,6 +28,11 @@ Mat3 LarsonModel::rate(const Mat3& tau, const Mat3& L) const {
   return convected(tau, L) + (2.0 * mu0_ * D - tau - nonlinear) / lambda_;
 }
 
+Mat3 PhanThienTannerModel::rate(const Mat3& tau, const Mat3& L) const {
+  const double f = 1.0 + epsilon_ * lambda_ / mu0_ * tau.trace();
+  return convected(tau, L) + (2.0 * mu0_ * rate_of_deformation(L) - f * tau) / lambda_;
+}
+
 Mat3 rk4_step(const ConstitutiveModel& model, const Mat3& tau, const Mat3& L, double dt) {
   const Mat3 k1 = model.rate(tau, L);
   const Mat3 k2 = model.rate(tau + 0.5 * dt * k1, L);

@@ -14,7 +14,7 @@ constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
-                      "modulus", "materials"});
+                      "modulus", "epsilon", "materials"});
   const std::string model = params.text("model");
   const double lambda = params.positive("relaxation_time");
   const double mu0 = params.positive("polymer_viscosity");
@@ -29,8 +29,12 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
     const double zeta = params.number("zeta");
     if (!(zeta >= 0.0 && zeta <= 1.0)) params.fail("zeta", "must lie in [0, 1]");
     m = std::make_unique<LarsonModel>(lambda, zeta, params.positive("modulus"), mu0);
+  } else if (model == "ptt") {
+    const double epsilon = params.number("epsilon");
+    if (!(epsilon >= 0.0)) params.fail("epsilon", "must be >= 0");
+    m = std::make_unique<PhanThienTannerModel>(lambda, epsilon, mu0);
   } else {
-    params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus or larson)");
+    params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus, larson or ptt)");
   }
   std::vector<char> carries(world.materials.size(), 0);
   const auto names = params.names("materials");

@@ -59,6 +59,23 @@ class LarsonModel : public ConstitutiveModel {
   double lambda_, zeta_, G_, mu0_;
 };
 
+// The third model (the chapter's future work asks for one that spins longer): linear
+// Phan-Thien-Tanner (Phan-Thien & Tanner 1977, with xi = 0),
+//   f tau + lambda tau^ = 2 mu0 D,  f = 1 + epsilon lambda / mu0 tr(tau).
+// Its steady extensional viscosity grows like 1/epsilon at high strain rates, far above
+// Giesekus' (bounded by about 2 mu0 / alpha): a thread strain-hardens and thins slowly.
+class PhanThienTannerModel : public ConstitutiveModel {
+ public:
+  PhanThienTannerModel(double lambda, double epsilon, double mu0)
+      : lambda_(lambda), epsilon_(epsilon), mu0_(mu0) {}
+  std::string name() const override { return "ptt"; }
+  Mat3 rate(const Mat3& tau, const Mat3& L) const override;
+  double relaxation_time() const override { return lambda_; }
+
+ private:
+  double lambda_, epsilon_, mu0_;
+};
+
 // One classical Runge-Kutta (RK4) step of d tau/dt = model.rate(tau, L) with L held constant.
 Mat3 rk4_step(const ConstitutiveModel& model, const Mat3& tau, const Mat3& L, double dt);
 

@@ -1,8 +1,8 @@
 #pragma once
 // The viscoelastic effect (section 5 of the chapter, Eq. 32-38): every particle of the listed
 // fluid materials carries a polymer stress tau_v, advanced by a constitutive model (UCM,
-// Giesekus Eq. 35, Larson Eq. 36; constitutive_model.hpp) under its velocity gradient, and the
-// fluid feels div tau_v (Eq. 32).
+// Giesekus Eq. 35, Larson Eq. 36, Phan-Thien-Tanner; constitutive_model.hpp) under its velocity
+// gradient, and the fluid feels div tau_v (Eq. 32).
 //  - L_i = grad u at i (Eq. 38) by the MPS gradient (Eq. 19) of each velocity component over
 //    all neighbours with a velocity (fluid, walls and tools: their velocity is the no-slip value).
 //  - tau_v at i advances one RK4 step of the model's ODE with L_i held over the step.
@@ -10,8 +10,9 @@
 //    wall or another material counts as tau_j = tau_i (no stress jump at a wall).
 // The solvent part tau_s = 2 mu_s D of Eq. 33-34 is the material's own viscosity (the
 // `viscosity` effect): list both for a solvent + polymer fluid.
-// Scene keys: model (ucm | giesekus | larson), relaxation_time (lambda, s), polymer_viscosity
-// (mu0, Pa s), alpha (Giesekus), zeta and modulus G (Larson), materials (default: every fluid).
+// Scene keys: model (ucm | giesekus | larson | ptt), relaxation_time (lambda, s),
+// polymer_viscosity (mu0, Pa s), alpha (Giesekus), zeta and modulus G (Larson), epsilon (PTT),
+// materials (default: every fluid).
 // Time step: the polymer shear wave, dt <= 0.5 l0 / sqrt(mu0 / (lambda rho)), and 0.5 lambda.
 #include <memory>
 #include <vector>
