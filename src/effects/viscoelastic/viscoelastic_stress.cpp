@@ -111,13 +111,20 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
+  // Explicit stress waves: c^2 = (G + |tau|) / rho with G = mu0 / lambda, the largest stress
+  // over the particles (a stretched polymer stiffens: the wave speed grows with the tension).
   TimeStepLimit limit;
   limit.reason = "viscoelastic";
   const double lambda = model_->relaxation_time();
   limit.dt = 0.5 * lambda;
+  const auto& p = world.particles;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (carries(p, static_cast<Index>(i))) largest = std::max(largest, stress(p, i).norm());
+  }
   for (std::size_t k = 0; k < world.materials.size(); ++k) {
     if (!carries_[k]) continue;
-    const double wave = std::sqrt(mu0_ / (lambda * world.materials[k].density));
+    const double wave = std::sqrt((mu0_ / lambda + largest) / world.materials[k].density);
     limit.dt = std::min(limit.dt, 0.5 * world.spacing / wave);
   }
   return limit;

@@ -13,7 +13,8 @@
 // Scene keys: model (ucm | giesekus | larson | ptt), relaxation_time (lambda, s),
 // polymer_viscosity (mu0, Pa s), alpha (Giesekus), zeta and modulus G (Larson), epsilon (PTT),
 // materials (default: every fluid).
-// Time step: the polymer shear wave, dt <= 0.5 l0 / sqrt(mu0 / (lambda rho)), and 0.5 lambda.
+// Time step: the polymer's stress waves, dt <= 0.5 l0 / sqrt((mu0 / lambda + |tau|max) / rho)
+// (a stretched polymer stiffens with its tension), and 0.5 lambda.
 #include <memory>
 #include <vector>
 
