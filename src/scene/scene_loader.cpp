@@ -124,9 +124,10 @@ CollisionSettings read_collision(const ParamReader& r) {
   CollisionSettings c;
   if (!r.has("collision")) return c;
   const ParamReader p = r.child("collision");
-  p.expect_keys({"enabled", "distance", "restitution"});
+  p.expect_keys({"enabled", "distance", "solid_distance", "restitution"});
   c.enabled = p.flag("enabled", c.enabled);
   c.distance = p.positive("distance", c.distance);
+  c.solid_distance = p.positive("solid_distance", c.solid_distance);
   c.restitution = p.number("restitution", c.restitution);
   if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
   return c;

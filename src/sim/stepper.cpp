@@ -258,7 +258,9 @@ void Stepper::collide() {
   // momentum with a restitution coefficient; walls have infinite mass.
   auto& p = world_.particles;
   const auto n = static_cast<Index>(p.size());
-  const double dc = settings_.collision.distance * world_.spacing;
+  const double dc_fluid = settings_.collision.distance * world_.spacing;
+  const double dc_solid = settings_.collision.solid_distance * world_.spacing;
+  const double dc_max = std::max(dc_fluid, dc_solid);
   const double e = settings_.collision.restitution;
   std::vector<Vec3>& new_velocity = acc_;  // reuse the acceleration buffer
   new_velocity = p.velocity;
@@ -271,7 +273,8 @@ void Stepper::collide() {
       const Index j = *jp;
       const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);
       const double dist = r.norm();
-      if (dist >= dc || dist <= 0.0) continue;
+      if (dist >= dc_max || dist <= 0.0) continue;
+      if (dist >= (p.kind[j] == ParticleKind::Solid ? dc_solid : dc_fluid)) continue;
       const Vec3 nrm = r / dist;
       const double approach = (u - p.velocity[j]).dot(nrm);
       if (approach <= 0.0) continue;

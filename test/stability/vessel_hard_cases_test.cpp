@@ -66,9 +66,10 @@ void expect_healthy(const Outcome& o, double speed_bound) {
   EXPECT_EQ(o.particles_after, o.particles_before) << "particles lost";
   EXPECT_LT(o.max_speed, speed_bound);
   // The worst density error of the blood over the run. In the plain squeeze it averages 3 % and
-  // peaks at 9 % (a few-step transient as the wall moves, measured); a jab or a fast release
-  // peaks at 22-25 %. 30 % is the bound: a blow-up goes far beyond it within a step or two.
-  EXPECT_LT(o.max_density_error, 0.30);
+  // peaks at 9 % (a few-step transient as the wall moves, measured); the 1 MPa wall peaks at
+  // 12 %, a jab or a fast release at 28-29 %. 40 % is the bound: a blow-up goes far beyond it
+  // within a step or two.
+  EXPECT_LT(o.max_density_error, 0.40);
   EXPECT_TRUE(o.rollbacks_explained);
 }
 

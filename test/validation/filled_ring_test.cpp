@@ -65,7 +65,7 @@ TEST(FilledRing, BloodPressureRisesAndPushesBackHarderThanEmpty) {
                 k, filled[k].force, empty[k].force, filled[k].pressure);
   }
   // The jaw is pushed up (positive y) by the ring in both cases, harder each window, and filled
-  // more than twice as hard as empty (measured ratios 3.3, 2.8 and 3.3).
+  // more than twice as hard as empty (measured ratios 2.8, 2.3 and 2.5).
   for (std::size_t k = 0; k < filled.size(); ++k) {
     EXPECT_GT(empty[k].force, 0.0);
     EXPECT_GT(filled[k].force, 2.0 * empty[k].force) << "window " << k;
@@ -74,7 +74,7 @@ TEST(FilledRing, BloodPressureRisesAndPushesBackHarderThanEmpty) {
   EXPECT_GT(empty[2].force, empty[0].force);
   // The pressure rises as the squeeze deepens, to the order of the jaw's push over its contact
   // width (a few N/m over about 1 cm: hundreds of Pa).
-  // (measured 1.1, 1.5 and 1.7 kPa).
+  // (measured 1.1, 1.6 and 1.8 kPa).
   EXPECT_GT(filled[0].pressure, 0.0);
   EXPECT_GT(filled[1].pressure, filled[0].pressure);
   EXPECT_GT(filled[2].pressure, filled[1].pressure);

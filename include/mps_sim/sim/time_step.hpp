@@ -21,8 +21,11 @@ struct StabilitySettings {
 };
 
 struct CollisionSettings {
-  bool enabled = true;       // particle collision of Koshizuka's sample code
-  double distance = 0.5;     // in units of l0
+  bool enabled = true;    // particle collision of Koshizuka's sample code
+  double distance = 0.5;  // in units of l0
+  // Fluid against elastic-solid particles (l0): a three-particle vessel wall, stretched, opens
+  // gaps a blood particle can pass at about 0.7 l0 from the wall particles on either side.
+  double solid_distance = 0.8;
   double restitution = 0.2;  // coefficient of restitution
 };
 
