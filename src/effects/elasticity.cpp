@@ -165,7 +165,10 @@ void Elasticity::build_bonds(World& world, const NeighborSearch& neighbors) {
   for (std::size_t b = 0; b < nb; ++b) {
     bond_other_[b] = bonds_[b].other;
     bond_c_[b] = bonds_[b].c.cast<float>();
-    bond_c_reverse_[b] = bonds_[bonds_[b].reverse].c.cast<float>();
+    // Bonds are mutual (the same distance test from both ends); a missing reverse is not
+    // expected, and counts as no force from the other end rather than a bad index.
+    const int rev = bonds_[b].reverse;
+    bond_c_reverse_[b] = rev >= 0 ? bonds_[rev].c.cast<float>() : Eigen::Vector3f::Zero();
     bond_x0_[b] = bonds_[b].X.cast<float>();
     bond_w_[b] = static_cast<float>(bonds_[b].w);
   }
