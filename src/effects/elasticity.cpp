@@ -168,7 +168,8 @@ void Elasticity::build_bonds(World& world, const NeighborSearch& neighbors) {
     // Bonds are mutual (the same distance test from both ends); a missing reverse is not
     // expected, and counts as no force from the other end rather than a bad index.
     const int rev = bonds_[b].reverse;
-    bond_c_reverse_[b] = rev >= 0 ? bonds_[rev].c.cast<float>() : Eigen::Vector3f::Zero();
+    bond_c_reverse_[b] =
+        rev >= 0 ? Eigen::Vector3f(bonds_[rev].c.cast<float>()) : Eigen::Vector3f::Zero();
     bond_x0_[b] = bonds_[b].X.cast<float>();
     bond_w_[b] = static_cast<float>(bonds_[b].w);
   }
