@@ -356,27 +356,20 @@ void Stepper::correct_with_pressure_gradient(double dt) {
     min_pressure_[i] = pmin;
   }
   std::vector<Vec3>& du = acc_;
-  const double re_grad = world_.re_gradient();
-  const double coef = world_.dimension() / world_.reference.n0_gradient;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     const double rho = world_.materials[p.material[i]].density;
     if (moves_freely(p.kind[i])) {
       du[i] = -dt / rho * ops.gradient(i, p.pressure, min_pressure_[i], not_dummy);  // Eq. 27
     } else if (p.kind[i] == ParticleKind::Solid) {
-      // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient,
-      // d/n0 (p_i + p_j) (x_i - x_j) w / r^2 per unit volume, over fluid neighbours only (inside
-      // the solid, its own stress acts instead). Its pressure p_i is the PPE's wall value.
+      // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient
+      // over fluid neighbours only (inside the solid, its own stress acts instead). Its pressure
+      // p_i is the PPE's wall value.
       Vec3 f = Vec3::Zero();
       for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-        const Index j = *jp;
-        if (!moves_freely(p.kind[j])) continue;
-        const Vec3 r = world_.domain.displacement(p.position[j], p.position[i]);
-        const double r2 = r.squaredNorm();
-        const double w = weight(std::sqrt(r2), re_grad);
-        if (w > 0.0) f += (p.pressure[i] + p.pressure[j]) * w / r2 * r;
+        if (moves_freely(p.kind[*jp])) f += ops.pressure_pair_term(*jp, i);
       }
-      du[i] = dt / rho * coef * f;
+      du[i] = dt / rho * ops.gradient_coefficient() * f;
     } else {
       du[i].setZero();
     }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/operators.hpp"
 #include "mps_sim/sim/world.hpp"
 
 namespace mps {
@@ -130,8 +130,7 @@ void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbo
   if (tools_.empty()) return;
   const auto& p = world.particles;
   const auto& index = p.scalar_field(kToolIndex);
-  const double re = world.re_gradient();
-  const double coef = world.dimension() / world.reference.n0_gradient;
+  const MpsOperators ops(world, neighbors);
   const double volume = std::pow(world.spacing, world.dimension());
   std::vector<Vec3>& force = force_;
   std::vector<Vec3>& torque = torque_;
@@ -142,16 +141,9 @@ void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbo
     if (k < 0 || p.kind[j] == ParticleKind::Dummy) continue;
     Vec3 f = Vec3::Zero();
     for (const Index* ip = neighbors.begin(j); ip != neighbors.end(j); ++ip) {
-      const Index i = *ip;
-      if (!moves_freely(p.kind[i])) continue;
-      const Vec3 r = world.domain.displacement(p.position[i], p.position[j]);  // r_ij = x_j - x_i
-      const double r2 = r.squaredNorm();
-      const double w = weight(std::sqrt(r2), re);
-      if (w <= 0.0) continue;
-      // Pair force of the symmetric MPS gradient, V d/n0 (p_i + p_j) r_ij w / r^2: antisymmetric
-      // between i and j, and summed over a tool it is the surface integral of p n.
-      f += volume * coef * (p.pressure[j] + p.pressure[i]) * w / r2 * r;
+      if (moves_freely(p.kind[*ip])) f += ops.pressure_pair_term(*ip, static_cast<Index>(j));
     }
+    f *= volume * ops.gradient_coefficient();
     force[k] += f;
     torque[k] += (p.position[j] - tools_[k].pose.position).cross(f);
   }

@@ -48,7 +48,7 @@ class MpsOperators {
       const double w = weight(std::sqrt(r2), re);
       if (w > 0.0) g += (phi[j] - phi_ref) / r2 * w * r;
     }
-    return g * (d_ / world_.reference.n0_gradient);
+    return g * gradient_coefficient();
   }
 
   // Eq. 20: <div u>_i = d/n0 sum_j (u_j - u_i).r_ij / |r_ij|^2 w(r_ij).
@@ -65,7 +65,7 @@ class MpsOperators {
       const double w = weight(std::sqrt(r2), re);
       if (w > 0.0) div += (u[j] - u[i]).dot(r) / r2 * w;
     }
-    return div * (d_ / world_.reference.n0_gradient);
+    return div * gradient_coefficient();
   }
 
   // Eq. 21: <lap phi>_i = 2d/(lambda n0) sum_j (phi_j - phi_i) w(r_ij). Works for scalars and
@@ -83,6 +83,23 @@ class MpsOperators {
     }
     return sum * laplacian_coefficient();
   }
+
+  // The pair term of the symmetric (momentum-conserving) form of the MPS pressure gradient,
+  // (p_i + p_j) r_ij w(r_ij) / |r_ij|^2 with r_ij = x_j - x_i (zero beyond the gradient radius).
+  // Times gradient_coefficient() and a particle volume it is the pressure force of i on j, and
+  // minus that of j on i: antisymmetric pair by pair, summed over a body's surface it is p n.
+  Vec3 pressure_pair_term(Index i, Index j) const {
+    const auto& x = world_.particles.position;
+    const auto& p = world_.particles.pressure;
+    const Vec3 r = world_.domain.displacement(x[i], x[j]);
+    const double r2 = r.squaredNorm();
+    const double w = weight(std::sqrt(r2), world_.re_gradient());
+    if (w <= 0.0) return Vec3::Zero();
+    return (p[i] + p[j]) * w / r2 * r;
+  }
+
+  // d / n0 of Eq. 19.
+  double gradient_coefficient() const { return d_ / world_.reference.n0_gradient; }
 
   // 2d / (lambda n0) of Eq. 21.
   double laplacian_coefficient() const {
