@@ -58,18 +58,24 @@ ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<Constitutiv
   for (const char* f : kFields) world.particles.add_scalar_field(f, 0.0);
 }
 
-Mat3 ViscoelasticStress::stress(const Particles& p, std::size_t i) {
+ViscoelasticStress::Fields ViscoelasticStress::fields(Particles& p) {
+  Fields f;
+  for (int c = 0; c < 6; ++c) f[c] = &p.scalar_field(kFields[c]);
+  return f;
+}
+
+Mat3 ViscoelasticStress::stress(const Fields& f, std::size_t i) {
   Mat3 t;
   for (int c = 0; c < 6; ++c) {
-    const double v = p.scalar_field(kFields[c])[i];
+    const double v = (*f[c])[i];
     t(kRow[c], kCol[c]) = v;
     t(kCol[c], kRow[c]) = v;
   }
   return t;
 }
 
-void ViscoelasticStress::store(Particles& p, std::size_t i, const Mat3& tau) const {
-  for (int c = 0; c < 6; ++c) p.scalar_field(kFields[c])[i] = tau(kRow[c], kCol[c]);
+void ViscoelasticStress::store(const Fields& f, std::size_t i, const Mat3& tau) {
+  for (int c = 0; c < 6; ++c) (*f[c])[i] = tau(kRow[c], kCol[c]);
 }
 
 void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
@@ -77,11 +83,12 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   auto& p = w.particles;
   const auto n = static_cast<Index>(p.size());
   const double re = w.re_gradient();
-  const double coef = w.dimension() / w.reference.n0_gradient;
+  const double coef = ctx.ops.gradient_coefficient();
+  const Fields f = fields(p);
   tau_.resize(n);
   next_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) tau_[i] = carries(p, i) ? stress(p, i) : Mat3::Zero();
+  for (Index i = 0; i < n; ++i) tau_[i] = carries(p, i) ? stress(f, i) : Mat3::Zero();
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
@@ -104,10 +111,14 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     acc[i] += coef * div / w.materials[p.material[i]].density;
     next_[i] = rk4_step(*model_, tau_[i], grad_u, ctx.dt);
   }
-#pragma omp parallel for schedule(static)
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
   for (Index i = 0; i < n; ++i) {
-    if (carries(p, i)) store(p, i, next_[i]);
+    if (!carries(p, i)) continue;
+    store(f, i, next_[i]);
+    largest = std::max(largest, next_[i].norm());
   }
+  largest_stress_ = largest;
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
@@ -117,14 +128,9 @@ TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
   limit.reason = "viscoelastic";
   const double lambda = model_->relaxation_time();
   limit.dt = 0.5 * lambda;
-  const auto& p = world.particles;
-  double largest = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (carries(p, static_cast<Index>(i))) largest = std::max(largest, stress(p, i).norm());
-  }
   for (std::size_t k = 0; k < world.materials.size(); ++k) {
     if (!carries_[k]) continue;
-    const double wave = std::sqrt((mu0_ / lambda + largest) / world.materials[k].density);
+    const double wave = std::sqrt((mu0_ / lambda + largest_stress_) / world.materials[k].density);
     limit.dt = std::min(limit.dt, 0.5 * world.spacing / wave);
   }
   return limit;

@@ -15,6 +15,7 @@
 // materials (default: every fluid).
 // Time step: the polymer's stress waves, dt <= 0.5 l0 / sqrt((mu0 / lambda + |tau|max) / rho)
 // (a stretched polymer stiffens with its tension), and 0.5 lambda.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -38,11 +39,14 @@ class ViscoelasticStress : public Effect {
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
   TimeStepLimit time_step_limit(const World& world) const override;
 
+  // The six stress fields, looked up once per use (not per particle).
+  using Fields = std::array<std::vector<double>*, 6>;
+  static Fields fields(Particles& p);
   // tau_v of particle i.
-  static Mat3 stress(const Particles& p, std::size_t i);
+  static Mat3 stress(const Fields& f, std::size_t i);
 
  private:
-  void store(Particles& p, std::size_t i, const Mat3& tau) const;
+  static void store(const Fields& f, std::size_t i, const Mat3& tau);
   bool carries(const Particles& p, Index i) const {
     return moves_freely(p.kind[i]) && carries_[p.material[i]];
   }
@@ -51,6 +55,7 @@ class ViscoelasticStress : public Effect {
   double mu0_;
   std::vector<char> carries_;     // per material
   std::vector<Mat3> tau_, next_;  // scratch
+  double largest_stress_ = 0.0;   // max |tau| after the last step, for the time-step limit
 };
 
 }  // namespace mps
