@@ -56,6 +56,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,15 +164,6 @@ std::vector<Setting> dial_settings() {
 
 // ---- running a scene ----------------------------------------------------------------------------
 
-struct Context {
-  std::string scenes_dir, out_dir;
-  // Short runs are noisy on a shared machine: a run is repeated (same result, it is
-  // deterministic) until this many wall seconds are spent on it, at most max_repeats times, and
-  // the fastest stepping time is kept.
-  double timing_seconds = 2.0;
-  int max_repeats = 5;
-};
-
 struct Simulated {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
@@ -181,6 +173,30 @@ struct Simulated {
   double cpu = 0.0;            // s of process CPU time over the run (all threads)
   long particles = 0;
   double fluid_density = 0.0;
+};
+
+struct Series {
+  std::vector<double> t, x;
+  double at(double time) const {  // linear interpolation, clamped
+    if (t.empty()) return kNaN;
+    if (time <= t.front()) return x.front();
+    if (time >= t.back()) return x.back();
+    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+    const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
+    return (1 - w) * x[k - 1] + w * x[k];
+  }
+};
+
+struct Context {
+  std::string scenes_dir, out_dir;
+  // Short runs are noisy on a shared machine: a run is repeated (same result, it is
+  // deterministic) until this many wall seconds are spent on it, at most max_repeats times, and
+  // the fastest stepping time is kept.
+  double timing_seconds = 2.0;
+  int max_repeats = 5;
+  // Runs shared between problems and dials, kept for the whole invocation.
+  std::optional<Series> dam_reference;    // the dam break's converged front
+  std::map<std::string, Simulated> runs;  // vessel section runs, keyed by their overrides
 };
 
 Simulated simulate_once(const std::string& scene_file, const std::vector<std::string>& overrides,
@@ -277,17 +293,6 @@ Outcome hydrostatic_2d(const Setting& setting, Context& ctx) {
 }
 
 // (b) Dam break front: RMS of x(t) - x_ref(t) over [0, 0.3] s.
-struct Series {
-  std::vector<double> t, x;
-  double at(double time) const {  // linear interpolation, clamped
-    if (t.empty()) return kNaN;
-    if (time <= t.front()) return x.front();
-    if (time >= t.back()) return x.back();
-    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
-    const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
-    return (1 - w) * x[k - 1] + w * x[k];
-  }
-};
 
 constexpr double kDamDuration = 0.3;
 const std::string kFrontProbe =
@@ -314,9 +319,8 @@ Setting dam_reference_setting() {
 }
 
 const Series& dam_reference(Context& ctx) {
-  static Series ref;
-  static bool ready = false;
-  if (ready) return ref;
+  if (ctx.dam_reference) return *ctx.dam_reference;
+  Series ref;
   const Setting rs = dam_reference_setting();
   auto ov = rs.overrides();
   ov.push_back(kFrontProbe);
@@ -339,8 +343,7 @@ const Series& dam_reference(Context& ctx) {
       }
       if (!ref.t.empty() && ref.t.back() >= kDamDuration - 1e-9) {
         std::fprintf(stderr, "  reference: cached %s (%zu samples)\n", path.c_str(), ref.t.size());
-        ready = true;
-        return ref;
+        return *(ctx.dam_reference = std::move(ref));
       }
       ref = Series{};
     }
@@ -357,8 +360,7 @@ const Series& dam_reference(Context& ctx) {
   out << key << "\ntime,front_x\n";
   for (std::size_t k = 0; k < ref.t.size(); ++k)
     out << fmt(ref.t[k], "%.9g") << "," << fmt(ref.x[k], "%.9g") << "\n";
-  ready = true;
-  return ref;
+  return *(ctx.dam_reference = std::move(ref));
 }
 
 Outcome dam_break_2d(const Setting& setting, Context& ctx) {
@@ -460,7 +462,7 @@ HoldMeans hold_means(const Simulated& s) {
 
 // Runs shared by the two vessel problems (and the reference), keyed by their overrides.
 const Simulated& vessel_run(const Setting& setting, Context& ctx) {
-  static std::map<std::string, Simulated> cache;
+  auto& cache = ctx.runs;
   auto ov = setting.overrides();
   ov.push_back("output.probe_every=1");
   std::string key;
