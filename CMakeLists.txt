@@ -43,6 +43,7 @@ add_library(mps_core
   src/effects/gravity.cpp
   src/effects/viscosity.cpp
   src/effects/viscoelastic/constitutive_model.cpp
+  src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp
   src/scene/param_reader.cpp
   src/scene/shapes.cpp

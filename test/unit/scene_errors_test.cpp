@@ -108,6 +108,17 @@ TEST(SceneErrors, EffectWithUnknownParameter) {
                "unknown key");
 }
 
+TEST(SceneErrors, ViscoelasticValues) {
+  expect_error(with_line(13,
+                         "  - {type: viscoelasticity, model: oldroyd, relaxation_time: 0.1, "
+                         "polymer_viscosity: 1.0}"),
+               "bad.yaml:13: effects[0].model", "unknown model 'oldroyd'");
+  expect_error(with_line(13,
+                         "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
+                         "polymer_viscosity: 1.0, formulation: sqrt}"),
+               "bad.yaml:13: effects[0].formulation", "expected stress or log_conformation");
+}
+
 TEST(SceneErrors, ElasticSolidValues) {
   // Poisson's ratio 0.5 (incompressible: no finite Lame lambda), a missing Young's modulus, an
   // elastic body without the elasticity effect, an anchor that is not a fixed wall.

@@ -7,7 +7,8 @@
 // monotonically as a Newtonian fluid of the same viscosity would: the test also checks that A
 // changes sign. Tolerance: 40 particles per wavelength; the MPS gradient and Laplacian of a sine
 // on the lattice are within about 1 % of the exact ones, and A(t) stays within 1.0 % of A(0) of
-// the exact curve over two seconds (measured, printed); it must stay within 3 %.
+// the exact curve over two seconds (measured, printed); it must stay within 3 %. The same holds
+// in the log-conformation formulation (same ODE in other variables).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +22,7 @@ namespace {
 constexpr double kL = 0.1, kSpacing = 0.0025, kRho = 1000.0, kLambda = 0.5, kMu0 = 1.0,
                  kNuS = 1.0e-4, kU = 0.01;
 
-std::string scene_text() {
+std::string scene_text(const std::string& formulation) {
   char buf[1024];
   std::snprintf(buf, sizeof buf, R"(
 name: shear_wave
@@ -36,9 +37,10 @@ bodies:
 domain: {min: [0.0, 0.0], max: [%g, %g], periodic: [x, y]}
 effects:
   - {type: viscosity, no_slip: wall_velocity}
-  - {type: viscoelasticity, model: ucm, relaxation_time: %g, polymer_viscosity: %g}
+  - {type: viscoelasticity, model: ucm, relaxation_time: %g, polymer_viscosity: %g,
+     formulation: %s}
 )",
-                kSpacing, kRho, kNuS, kL, kL, kL, kL, kLambda, kMu0);
+                kSpacing, kRho, kNuS, kL, kL, kL, kL, kLambda, kMu0, formulation.c_str());
   return buf;
 }
 
@@ -64,9 +66,12 @@ double exact_amplitude(double t_end) {
   return a;
 }
 
-TEST(ViscoelasticShearWave, OscillatesAsTheOldroydBSolution) {
-  mps::Scene scene =
-      mps::load_scene_text(scene_text(), "shear_wave", mps::EffectRegistry::builtin(), {});
+// Both formulations of the polymer stress: tau itself, and log-conformation (psi = log c).
+class ViscoelasticShearWave : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ViscoelasticShearWave, OscillatesAsTheOldroydBSolution) {
+  mps::Scene scene = mps::load_scene_text(scene_text(GetParam()), "shear_wave",
+                                          mps::EffectRegistry::builtin(), {});
   mps::World& w = *scene.world;
   const double k = 2.0 * M_PI / kL;
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
@@ -91,5 +96,8 @@ TEST(ViscoelasticShearWave, OscillatesAsTheOldroydBSolution) {
   std::printf("largest |A - A_exact| / A0 = %.4f\n", worst);
   EXPECT_LT(smallest, -0.05 * kU) << "the elastic wave must swing back (A < 0)";
 }
+
+INSTANTIATE_TEST_SUITE_P(Formulation, ViscoelasticShearWave,
+                         ::testing::Values("stress", "log_conformation"));
 
 }  // namespace

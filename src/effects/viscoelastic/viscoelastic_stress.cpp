@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mps_sim/effects/viscoelastic/log_conformation.hpp"
 #include "mps_sim/mps/kernel.hpp"
 
 namespace mps {
@@ -14,7 +15,7 @@ constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
-                      "modulus", "epsilon", "materials"});
+                      "modulus", "epsilon", "materials", "formulation"});
   const std::string model = params.text("model");
   const double lambda = params.positive("relaxation_time");
   const double mu0 = params.positive("polymer_viscosity");
@@ -36,6 +37,10 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   } else {
     params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus, larson or ptt)");
   }
+  const std::string formulation = params.text("formulation", "stress");
+  if (formulation != "stress" && formulation != "log_conformation") {
+    params.fail("formulation", "expected stress or log_conformation (got '" + formulation + "')");
+  }
   std::vector<char> carries(world.materials.size(), 0);
   const auto names = params.names("materials");
   for (std::size_t k = 0; k < world.materials.size(); ++k) {
@@ -49,18 +54,23 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
     }
     carries[k] = 1;
   }
-  return std::make_unique<ViscoelasticStress>(world, std::move(m), mu0, std::move(carries));
+  return std::make_unique<ViscoelasticStress>(
+      world, std::move(m), std::move(carries),
+      formulation == "stress" ? Formulation::Stress : Formulation::LogConformation);
 }
 
 ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
-                                       double mu0, std::vector<char> carries_stress)
-    : model_(std::move(model)), mu0_(mu0), carries_(std::move(carries_stress)) {
+                                       std::vector<char> carries_stress, Formulation formulation)
+    : model_(std::move(model)), formulation_(formulation), carries_(std::move(carries_stress)) {
   for (const char* f : kFields) world.particles.add_scalar_field(f, 0.0);
+  if (formulation_ == Formulation::LogConformation) {
+    for (const char* f : kLogFields) world.particles.add_scalar_field(f, 0.0);  // c = I
+  }
 }
 
-ViscoelasticStress::Fields ViscoelasticStress::fields(Particles& p) {
+ViscoelasticStress::Fields ViscoelasticStress::fields(Particles& p, const char* const (&names)[6]) {
   Fields f;
-  for (int c = 0; c < 6; ++c) f[c] = &p.scalar_field(kFields[c]);
+  for (int c = 0; c < 6; ++c) f[c] = &p.scalar_field(names[c]);
   return f;
 }
 
@@ -84,11 +94,10 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   const auto n = static_cast<Index>(p.size());
   const double re = w.re_gradient();
   const double coef = ctx.ops.gradient_coefficient();
+  const bool log = formulation_ == Formulation::LogConformation;
   const Fields f = fields(p);
-  tau_.resize(n);
-  next_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) tau_[i] = carries(p, i) ? stress(f, i) : Mat3::Zero();
+  const Fields f_psi = log ? fields(p, kLogFields) : Fields{};
+  load_state(p, f, f_psi);
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
@@ -109,16 +118,37 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     grad_u *= coef;
     if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
     acc[i] += coef * div / w.materials[p.material[i]].density;
-    next_[i] = rk4_step(*model_, tau_[i], grad_u, ctx.dt);
+    advance(i, grad_u, ctx.dt);
   }
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (Index i = 0; i < n; ++i) {
     if (!carries(p, i)) continue;
-    store(f, i, next_[i]);
-    largest = std::max(largest, next_[i].norm());
+    if (log) store(f_psi, i, next_[i]);
+    const Mat3 tau = log ? stress_from_log_conformation(*model_, next_[i]) : next_[i];
+    store(f, i, tau);
+    largest = std::max(largest, tau.norm());
   }
   largest_stress_ = largest;
+}
+
+void ViscoelasticStress::load_state(const Particles& p, const Fields& tau, const Fields& psi) {
+  const auto n = static_cast<Index>(p.size());
+  const bool log = formulation_ == Formulation::LogConformation;
+  tau_.resize(n);
+  next_.resize(n);
+  if (log) psi_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    tau_[i] = carries(p, i) ? stress(tau, i) : Mat3::Zero();
+    if (log) psi_[i] = carries(p, i) ? stress(psi, i) : Mat3::Zero();
+  }
+}
+
+void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {
+  next_[i] = formulation_ == Formulation::LogConformation
+                 ? rk4_log_step(*model_, psi_[i], grad_u, dt)
+                 : rk4_step(*model_, tau_[i], grad_u, dt);
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
@@ -130,7 +160,8 @@ TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
   limit.dt = 0.5 * lambda;
   for (std::size_t k = 0; k < world.materials.size(); ++k) {
     if (!carries_[k]) continue;
-    const double wave = std::sqrt((mu0_ / lambda + largest_stress_) / world.materials[k].density);
+    const double wave =
+        std::sqrt((model_->modulus() + largest_stress_) / world.materials[k].density);
     limit.dt = std::min(limit.dt, 0.5 * world.spacing / wave);
   }
   return limit;

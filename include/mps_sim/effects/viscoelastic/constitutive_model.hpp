@@ -19,6 +19,9 @@ class ConstitutiveModel {
   // d tau / dt for the stress tau under the velocity gradient L.
   virtual Mat3 rate(const Mat3& tau, const Mat3& L) const = 0;
   virtual double relaxation_time() const = 0;
+  virtual double polymer_viscosity() const = 0;  // mu0
+  // The polymer modulus G = mu0 / lambda, which maps stress to conformation, tau = G (c - I).
+  double modulus() const { return polymer_viscosity() / relaxation_time(); }
 };
 
 // Upper-convected Maxwell: tau + lambda tau^ = 2 mu0 D (the common limit of both models).
@@ -28,6 +31,7 @@ class UpperConvectedMaxwell : public ConstitutiveModel {
   std::string name() const override { return "ucm"; }
   Mat3 rate(const Mat3& tau, const Mat3& L) const override;
   double relaxation_time() const override { return lambda_; }
+  double polymer_viscosity() const override { return mu0_; }
 
  private:
   double lambda_, mu0_;
@@ -41,6 +45,7 @@ class GiesekusModel : public ConstitutiveModel {
   std::string name() const override { return "giesekus"; }
   Mat3 rate(const Mat3& tau, const Mat3& L) const override;
   double relaxation_time() const override { return lambda_; }
+  double polymer_viscosity() const override { return mu0_; }
 
  private:
   double lambda_, alpha_, mu0_;
@@ -54,6 +59,7 @@ class LarsonModel : public ConstitutiveModel {
   std::string name() const override { return "larson"; }
   Mat3 rate(const Mat3& tau, const Mat3& L) const override;
   double relaxation_time() const override { return lambda_; }
+  double polymer_viscosity() const override { return mu0_; }
 
  private:
   double lambda_, zeta_, G_, mu0_;
@@ -71,6 +77,7 @@ class PhanThienTannerModel : public ConstitutiveModel {
   std::string name() const override { return "ptt"; }
   Mat3 rate(const Mat3& tau, const Mat3& L) const override;
   double relaxation_time() const override { return lambda_; }
+  double polymer_viscosity() const override { return mu0_; }
 
  private:
   double lambda_, epsilon_, mu0_;

@@ -12,7 +12,10 @@
 // `viscosity` effect): list both for a solvent + polymer fluid.
 // Scene keys: model (ucm | giesekus | larson | ptt), relaxation_time (lambda, s),
 // polymer_viscosity (mu0, Pa s), alpha (Giesekus), zeta and modulus G (Larson), epsilon (PTT),
-// materials (default: every fluid).
+// materials (default: every fluid), formulation: stress (default: tau_v is integrated as it
+// stands) or log_conformation (log_conformation.hpp: psi = log(I + tau/G) is integrated and kept
+// in the fields psi_xx..psi_yz, so the conformation stays positive definite at any Weissenberg
+// number; tau_v is derived from it every step).
 // Time step: the polymer's stress waves, dt <= 0.5 l0 / sqrt((mu0 / lambda + |tau|max) / rho)
 // (a stretched polymer stiffens with its tension), and 0.5 lambda.
 #include <array>
@@ -30,9 +33,13 @@ class ViscoelasticStress : public Effect {
   // Particle fields of the six independent components of tau_v (Pa).
   static constexpr const char* kFields[6] = {"tau_xx", "tau_yy", "tau_zz",
                                              "tau_xy", "tau_xz", "tau_yz"};
+  // The same for psi = log c in the log-conformation formulation.
+  static constexpr const char* kLogFields[6] = {"psi_xx", "psi_yy", "psi_zz",
+                                                "psi_xy", "psi_xz", "psi_yz"};
+  enum class Formulation { Stress, LogConformation };
 
-  ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model, double mu0,
-                     std::vector<char> carries_stress);
+  ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
+                     std::vector<char> carries_stress, Formulation formulation);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscoelasticity"; }
@@ -41,7 +48,7 @@ class ViscoelasticStress : public Effect {
 
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
-  static Fields fields(Particles& p);
+  static Fields fields(Particles& p, const char* const (&names)[6] = kFields);
   // tau_v of particle i.
   static Mat3 stress(const Fields& f, std::size_t i);
 
@@ -51,11 +58,16 @@ class ViscoelasticStress : public Effect {
     return moves_freely(p.kind[i]) && carries_[p.material[i]];
   }
 
+  // tau_i at the start of the step; psi_i too in the log-conformation formulation.
+  void load_state(const Particles& p, const Fields& tau, const Fields& psi);
+  // Advances the state of particle i (from tau_[i] or psi_[i]) over dt under grad_u.
+  void advance(Index i, const Mat3& grad_u, double dt);
+
   std::unique_ptr<ConstitutiveModel> model_;
-  double mu0_;
-  std::vector<char> carries_;     // per material
-  std::vector<Mat3> tau_, next_;  // scratch
-  double largest_stress_ = 0.0;   // max |tau| after the last step, for the time-step limit
+  Formulation formulation_;
+  std::vector<char> carries_;           // per material
+  std::vector<Mat3> tau_, psi_, next_;  // scratch; next_ is tau or psi after the step
+  double largest_stress_ = 0.0;         // max |tau| after the last step, for the time-step limit
 };
 
 }  // namespace mps
