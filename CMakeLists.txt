@@ -87,6 +87,14 @@ target_link_libraries(mps_bench mps_core)
 add_executable(mps_accuracy src/tools/mps_accuracy.cpp)
 target_link_libraries(mps_accuracy mps_core)
 
+# ---- fuzzing (scripts/fuzz.sh): clang with -fsanitize=fuzzer-no-link,address,undefined ----------
+option(MPS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(MPS_BUILD_FUZZERS)
+  add_executable(scene_loader_fuzzer fuzz/scene_loader_fuzzer.cpp)
+  target_link_libraries(scene_loader_fuzzer mps_core)
+  target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
+
 install(TARGETS mps_core mps_ros mps_sim_node mps_sim_nodelet mps_run mps_bench mps_accuracy
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

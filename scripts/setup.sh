@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package mps_sim needs (build, tests, plots). Safe to run again: it only
 # calls apt-get when something is missing. Run as root (or with sudo available).
+# Usage: scripts/setup.sh [--fuzz]   (--fuzz adds clang and libFuzzer for scripts/fuzz.sh)
 set -euo pipefail
 
 PACKAGES=(
@@ -15,6 +16,9 @@ PACKAGES=(
   libtf2-ros-dev libtf2-eigen-dev libdiagnostic-updater-dev libnodeletlib-dev pluginlib-dev
   librosbag-dev python3-rosbag python3-tf2-msgs librostest-dev python3-rostest rosbash
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)  # libFuzzer, sanitizers, OpenMP for clang
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -37,11 +37,13 @@ void write_vtu(const std::string& path, const World& world) {
   data_array(out, "material", 1, n, [&](std::size_t i, int) { return double(p.material[i]); });
   data_array(out, "on_surface", 1, n, [&](std::size_t i, int) { return double(p.on_surface[i]); });
   data_array(out, "id", 1, n, [&](std::size_t i, int) { return double(p.id[i]); });
-  for (const auto& [name, f] : p.scalar_fields()) {
-    data_array(out, name.c_str(), 1, n, [&](std::size_t i, int) { return f[i]; });
+  for (const auto& field : p.scalar_fields()) {
+    const auto& f = field.second;
+    data_array(out, field.first.c_str(), 1, n, [&](std::size_t i, int) { return f[i]; });
   }
-  for (const auto& [name, f] : p.vector_fields()) {
-    data_array(out, name.c_str(), 3, n, [&](std::size_t i, int c) { return f[i][c]; });
+  for (const auto& field : p.vector_fields()) {
+    const auto& f = field.second;
+    data_array(out, field.first.c_str(), 3, n, [&](std::size_t i, int c) { return f[i][c]; });
   }
   out << "</PointData>\n<Cells>\n";
   out << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";

@@ -41,6 +41,10 @@ void ParamReader::fail(const std::string& key, const std::string& what) const {
 
 void ParamReader::expect_keys(std::initializer_list<const char*> allowed) const {
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw SceneError(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
+                       (path_.empty() ? "scene" : path_) + ": keys must be words");
+    }
     const auto key = kv.first.as<std::string>();
     const bool known =
         std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });

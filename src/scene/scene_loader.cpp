@@ -43,15 +43,30 @@ std::string apply_override(YAML::Node root, const std::string& file,
     }
   }
   if (!part.empty()) parts.push_back(part);
+  if (parts.empty()) throw SceneError(file + ": --set " + assignment + ": expected key=value");
+  // A list is indexed by a number, and only maps and lists have items.
+  const auto index_in = [&](const YAML::Node& list, const std::string& part) {
+    if (part.empty() || part.size() > 9 || !std::all_of(part.begin(), part.end(), ::isdigit)) {
+      throw SceneError(file + ": --set " + path + ": '" + part +
+                       "' is not an item number, and the node there is a list");
+    }
+    const std::size_t idx = std::stoul(part);
+    if (idx >= list.size()) throw SceneError(file + ": --set " + path + ": no item " + part);
+    return idx;
+  };
+  const auto check_container = [&](const YAML::Node& node, const std::string& part) {
+    if (node.IsScalar()) {
+      throw SceneError(file + ": --set " + path + ": '" + part + "' is inside a value, not a map");
+    }
+  };
   // yaml-cpp nodes are handles: walk down by reassigning, then assign the leaf.
   std::vector<YAML::Node> chain{root};
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
     YAML::Node cur = chain.back();
+    check_container(cur, parts[k]);
     YAML::Node next;
     if (cur.IsSequence()) {
-      const std::size_t idx = std::stoul(parts[k]);
-      if (idx >= cur.size()) throw SceneError(file + ": --set " + path + ": no item " + parts[k]);
-      next = cur[idx];
+      next = cur[index_in(cur, parts[k])];
     } else {
       if (!cur[parts[k]])
         cur[parts[k]] = YAML::Node(YAML::NodeType::Map);  // e.g. --set collision.enabled=false
@@ -60,10 +75,9 @@ std::string apply_override(YAML::Node root, const std::string& file,
     chain.push_back(next);
   }
   YAML::Node parent = chain.back();
+  check_container(parent, parts.back());
   if (parent.IsSequence()) {
-    const std::size_t idx = std::stoul(parts.back());
-    if (idx >= parent.size()) throw SceneError(file + ": --set " + path + ": no such item");
-    parent[idx] = value;
+    parent[index_in(parent, parts.back())] = value;
   } else {
     parent[parts.back()] = value;
   }
@@ -185,6 +199,7 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
   std::vector<Material> out;
   const ParamReader mats = r.child("materials");
   for (const auto& kv : mats.node()) {
+    if (!kv.first.IsScalar()) mats.fail("", "material names must be words");
     Material m;
     m.name = kv.first.as<std::string>();
     const ParamReader p = mats.child(m.name);
@@ -241,6 +256,7 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
   const YAML::Node n = p.node()["open"];
   if (!n.IsSequence()) p.fail("open", "expected a list of faces such as [+y]");
   for (const auto& f : n) {
+    if (!f.IsScalar()) p.fail("open", "expected a list of faces such as [+y]");
     const std::string s = f.as<std::string>();
     bool ok = s.size() == 2 && (s[0] == '+' || s[0] == '-');
     const int axis = ok ? s[1] - 'x' : -1;
@@ -403,8 +419,16 @@ Pose read_pose(const ParamReader& p, int d) {
   } else if (p.has("orientation")) {
     const YAML::Node q = p.node()["orientation"];
     if (!q.IsSequence() || q.size() != 4) p.fail("orientation", "expected [x, y, z, w]");
-    pose.orientation = Eigen::Quaterniond(q[3].as<double>(), q[0].as<double>(), q[1].as<double>(),
-                                          q[2].as<double>());
+    double c[4];
+    for (int k = 0; k < 4; ++k) {
+      try {
+        c[k] = q[k].as<double>();
+      } catch (const YAML::Exception&) {
+        p.fail("orientation", "expected [x, y, z, w] as numbers");
+      }
+      if (!std::isfinite(c[k])) p.fail("orientation", "must be finite");
+    }
+    pose.orientation = Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
     if (pose.orientation.norm() < 1e-9) p.fail("orientation", "zero quaternion");
     pose.orientation.normalize();
   }
@@ -590,6 +614,14 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     bodies.push_back(read_body(br, w));
     estimate += body_volume_bound(bodies.back(), d) / std::pow(w.spacing, d);
   }
+  const auto tool_readers = r.sequence("tools");
+  for (const auto& tp : tool_readers) {  // tools fill their shape's lattice too
+    Vec3 lo, hi;
+    read_tool_shape(tp, d, options)->bounds(lo, hi);
+    double v = 1.0;
+    for (int a = 0; a < d; ++a) v *= std::max(0.0, hi[a] - lo[a]);
+    estimate += v / std::pow(w.spacing, d);
+  }
   double limit = 0.8 * available_memory_bytes();
   if (r.has("limits")) {
     const ParamReader lp = r.child("limits");
@@ -609,7 +641,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   std::unordered_set<LatticeKey, LatticeHash> taken;
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
-  for (const auto& tp : r.sequence("tools")) read_tool(tp, w, options);
+  for (const auto& tp : tool_readers) read_tool(tp, w, options);
   w.particles.add_vector_field(kInitialPosition) = w.particles.position;
   if (w.count(ParticleKind::Fluid) + w.count(ParticleKind::Solid) == 0) {
     r.fail("bodies", "the scene has no fluid or elastic solid particles");
@@ -622,8 +654,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     w.domain.min = dp.vector("min", d);
     w.domain.max = dp.vector("max", d);
     if (dp.has("periodic")) {
-      for (const auto& a : dp.node()["periodic"]) {
-        const std::string s = a.as<std::string>();
+      for (const std::string& s : dp.names("periodic")) {
         if (s.size() != 1 || s[0] < 'x' || s[0] >= 'x' + d)
           dp.fail("periodic", "unknown axis " + s);
         w.domain.periodic[s[0] - 'x'] = true;
@@ -675,6 +706,17 @@ YAML::Node parse(const std::string& text, const std::string& file) {
   }
 }
 
+// The loader checks every value it reads; should a yaml-cpp conversion still fail somewhere, its
+// exception becomes a SceneError with the file and line: nothing else leaves the loader.
+Scene build_scene_checked(YAML::Node root, const std::string& file, const EffectRegistry& registry,
+                          const LoadOptions& options) {
+  try {
+    return build_scene(std::move(root), file, registry, options);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
 }  // namespace
 
 double estimated_bytes(std::size_t particles, int dimension, double largest_radius) {
@@ -694,7 +736,7 @@ Scene load_scene(const std::string& path, const EffectRegistry& registry,
   if (!in) throw SceneError(path + ": cannot open scene file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return build_scene(parse(buffer.str(), path), path, registry, options);
+  return build_scene_checked(parse(buffer.str(), path), path, registry, options);
 }
 
 Scene load_scene(const std::string& path, const EffectRegistry& registry,
@@ -704,7 +746,7 @@ Scene load_scene(const std::string& path, const EffectRegistry& registry,
 
 Scene load_scene_text(const std::string& yaml, const std::string& name,
                       const EffectRegistry& registry, const std::vector<std::string>& overrides) {
-  return build_scene(parse(yaml, name), name, registry, LoadOptions{overrides, "", ""});
+  return build_scene_checked(parse(yaml, name), name, registry, LoadOptions{overrides, "", ""});
 }
 
 }  // namespace mps

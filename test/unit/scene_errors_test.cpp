@@ -108,6 +108,26 @@ TEST(SceneErrors, EffectWithUnknownParameter) {
                "unknown key");
 }
 
+// Inputs the fuzzer (scripts/fuzz.sh) found to escape the loader as something other than a
+// one-line SceneError, or to run for seconds.
+TEST(SceneErrors, FuzzerFindings) {
+  // A list as a key, a map as a face name: both used to escape as YAML::Exception.
+  expect_error(with_line(9, "  - {[name]: water}"), "bad.yaml:9: bodies[0]", "keys must be words");
+  expect_error(with_line(11, "     fill: hollow, open: [{y: 1}]}"), "bad.yaml:11: bodies[1].open",
+               "expected a list of faces");
+  // A control character that the YAML parser quotes in its message stays escaped.
+  const std::string escape = error_of(with_line(1, "name: \"a\\\x01\""));
+  EXPECT_NE(escape.find("\\x01"), std::string::npos) << escape;
+  // A tool 8 m long at l0 = 5 cm is 26,000 lattice sites that the memory estimate used to
+  // leave out (it counted bodies only): it now refuses before filling them.
+  const std::string big_tool =
+      with_line(7, "  tank: {behaviour: fixed_wall}\n  steel: {behaviour: kinematic_tool}");
+  expect_error(big_tool +
+                   "tools:\n  - {name: t, material: steel, shape: box, min: [-1, -8], "
+                   "max: [0, 0]}\nlimits: {max_memory_gb: 0.001}\n",
+               "bad.yaml:3: spacing", "scene too large");
+}
+
 TEST(SceneErrors, ViscoelasticValues) {
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: oldroyd, relaxation_time: 0.1, "

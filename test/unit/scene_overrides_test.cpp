@@ -91,7 +91,10 @@ TEST(SceneOverrides, OverriddenValuesAreValidated) {
 }
 
 TEST(SceneOverrides, MalformedOverridesAreSceneErrors) {
-  for (const char* bad : {"spacing", "=0.05", "effects[7].g=[0,-1]", "spacing=[0.05"}) {
+  // Found by the fuzzer (scripts/fuzz.sh): a name where a list needs an item number, and a key
+  // below a plain value, used to escape as std::invalid_argument and YAML::Exception.
+  for (const char* bad : {"spacing", "=0.05", "effects[7].g=[0,-1]", "spacing=[0.05",
+                          "effects.gravity=1", "spacing.x=1", "bodies[x].min=[0, 0]"}) {
     try {
       load({bad});
       ADD_FAILURE() << "accepted --set " << bad;

@@ -1,0 +1,4 @@
+name: x
+dimension: 3
+spacing: 0.01
+	materials: {}
