@@ -30,6 +30,10 @@
 //                   and of the wall's peak displacement in the hold, against a run at l0 = 0.5 mm;
 //                   dials of their own (vessel_dials(): spacing, dt, elastic sub-step, tolerance);
 //                   not in --quick (the reference takes about two minutes).
+//   viscoelastic_shear_wave
+//                   config/scenes/viscoelastic_shear_wave_2d.yaml, 2 s: the largest deviation of
+//                   the wave's amplitude from its exact ODE, relative to A0; dials of its own
+//                   (wave_dials(): spacing, dt, formulation stress | log_conformation).
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
@@ -63,6 +67,7 @@
 
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/simulation_run.hpp"
+#include "mps_sim/validation/shear_wave.hpp"
 #include "scenes_dir.hpp"
 
 namespace {
@@ -509,6 +514,103 @@ Outcome vessel_deflection(const Setting& s, Context& ctx) {
   return vessel_section(s, ctx, false);
 }
 
+// (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; validation/shear_wave.hpp):
+// the largest |A - A_exact| / A0 over t in [0, 2] s, sampled every 0.25 s. Dials of its own:
+// spacing (dt fixed: the wave is slow), dt, and the formulation of the polymer stress, whose
+// cost is the point of that dial.
+constexpr double kWaveDuration = 2.0;
+
+Setting wave_baseline() {
+  Setting s;
+  s.spacing = 0.0025;
+  s.dt = 0.005;
+  s.preconditioner = "jacobi";
+  s.tolerance = 1e-10;
+  s.extra = {"effects[1].formulation=stress"};
+  return s;
+}
+
+std::vector<Setting> wave_dials() {
+  std::vector<Setting> t;
+  auto add = [&](const std::string& dial, const std::string& value, Setting s, bool quick) {
+    s.dial = dial;
+    s.value = value;
+    s.quick = quick;
+    t.push_back(std::move(s));
+  };
+  for (double l0 : {0.005, 0.0025, 0.00125}) {
+    Setting s = wave_baseline();
+    s.spacing = l0;
+    add("spacing", fmt(l0), s, l0 >= 0.0025);
+  }
+  for (double dt : {0.01, 0.005, 0.0025}) {
+    Setting s = wave_baseline();
+    s.dt = dt;
+    add("dt", fmt(dt), s, false);
+  }
+  for (const char* f : {"stress", "log_conformation"}) {
+    Setting s = wave_baseline();
+    s.extra = {std::string("effects[1].formulation=") + f};
+    add("formulation", f, s, true);
+  }
+  return t;
+}
+
+struct WaveRun {
+  double error = kNaN, stepping_wall = 0.0, cpu = 0.0, sim_time = 0.0;
+  long particles = 0;
+  std::string failure;
+};
+
+WaveRun shear_wave_once(const Setting& setting, const Context& ctx) {
+  const mps::OldroydBShearWave wave;
+  mps::Scene scene = mps::load_scene(ctx.scenes_dir + "/viscoelastic_shear_wave_2d.yaml",
+                                     mps::EffectRegistry::builtin(), setting.overrides());
+  mps::World& w = *scene.world;
+  wave.start(w);
+  WaveRun r;
+  r.particles = static_cast<long>(w.particles.size());
+  double worst = 0.0;
+  const std::clock_t c0 = std::clock();
+  try {
+    for (double t_check = 0.25; t_check <= kWaveDuration + 1e-9; t_check += 0.25) {
+      const auto t0 = std::chrono::steady_clock::now();
+      while (w.time < t_check - 1e-9) scene.stepper->step();
+      r.stepping_wall +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      worst = std::max(worst, std::abs(wave.amplitude(w) - wave.exact_amplitude(w.time)));
+    }
+    r.error = worst / wave.amplitude0;
+  } catch (const mps::SimulationFailure& e) {
+    r.failure = e.what();
+  }
+  r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  r.sim_time = w.time;
+  return r;
+}
+
+Outcome shear_wave(const Setting& setting, Context& ctx) {
+  WaveRun best = shear_wave_once(setting, ctx);
+  double spent = best.stepping_wall;
+  for (int k = 1; k < ctx.max_repeats && spent < ctx.timing_seconds && best.failure.empty(); ++k) {
+    const WaveRun again = shear_wave_once(setting, ctx);
+    spent += again.stepping_wall;
+    best.stepping_wall = std::min(best.stepping_wall, again.stepping_wall);
+    best.cpu = std::min(best.cpu, again.cpu);
+  }
+  Outcome o;
+  o.particles = best.particles;
+  o.wall_per_sim_second = best.stepping_wall / std::max(1e-12, best.sim_time);
+  o.cpu_per_sim_second = best.cpu / std::max(1e-12, best.sim_time);
+  o.reference = "exact Oldroyd-B shear-wave ODE; max |A - A_exact| / A0 over t in [0, 2] s";
+  if (!best.failure.empty()) {
+    o.status = "failed: " + best.failure;
+  } else {
+    o.error = best.error;
+  }
+  return o;
+}
+
 struct Problem {
   std::string name;
   double velocity_scale;  // U of the Courant number U dt / l0
@@ -519,10 +621,12 @@ struct Problem {
 std::vector<Problem> problems() {
   const double u = std::sqrt(2.0 * kG * 0.5);
   const double jaw = 0.03;  // m/s, the vessel section's jaw
-  return {{"hydrostatic_2d", u, &hydrostatic_2d, &dial_settings},
-          {"dam_break_2d", u, &dam_break_2d, &dial_settings},
-          {"vessel_force", jaw, &vessel_force, &vessel_dials},
-          {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials}};
+  return {
+      {"hydrostatic_2d", u, &hydrostatic_2d, &dial_settings},
+      {"dam_break_2d", u, &dam_break_2d, &dial_settings},
+      {"vessel_force", jaw, &vessel_force, &vessel_dials},
+      {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials},
+      {"viscoelastic_shear_wave", mps::OldroydBShearWave{}.amplitude0, &shear_wave, &wave_dials}};
 }
 
 // ---- main

@@ -74,7 +74,7 @@ ViscoelasticStress::Fields ViscoelasticStress::fields(Particles& p, const char* 
   return f;
 }
 
-Mat3 ViscoelasticStress::stress(const Fields& f, std::size_t i) {
+Mat3 ViscoelasticStress::tensor(const Fields& f, std::size_t i) {
   Mat3 t;
   for (int c = 0; c < 6; ++c) {
     const double v = (*f[c])[i];
@@ -140,8 +140,8 @@ void ViscoelasticStress::load_state(const Particles& p, const Fields& tau, const
   if (log) psi_.resize(n);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    tau_[i] = carries(p, i) ? stress(tau, i) : Mat3::Zero();
-    if (log) psi_[i] = carries(p, i) ? stress(psi, i) : Mat3::Zero();
+    tau_[i] = carries(p, i) ? tensor(tau, i) : Mat3::Zero();
+    if (log) psi_[i] = carries(p, i) ? tensor(psi, i) : Mat3::Zero();
   }
 }
 

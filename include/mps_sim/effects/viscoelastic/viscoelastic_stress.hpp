@@ -49,8 +49,8 @@ class ViscoelasticStress : public Effect {
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
   static Fields fields(Particles& p, const char* const (&names)[6] = kFields);
-  // tau_v of particle i.
-  static Mat3 stress(const Fields& f, std::size_t i);
+  // The symmetric tensor of particle i held in six fields (tau_v, or psi).
+  static Mat3 tensor(const Fields& f, std::size_t i);
 
  private:
   static void store(const Fields& f, std::size_t i, const Mat3& tau);
