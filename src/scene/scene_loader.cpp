@@ -708,10 +708,10 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 
 // The loader checks every value it reads; should a yaml-cpp conversion still fail somewhere, its
 // exception becomes a SceneError with the file and line: nothing else leaves the loader.
-Scene build_scene_checked(YAML::Node root, const std::string& file, const EffectRegistry& registry,
-                          const LoadOptions& options) {
+Scene build_scene_checked(const YAML::Node& root, const std::string& file,
+                          const EffectRegistry& registry, const LoadOptions& options) {
   try {
-    return build_scene(std::move(root), file, registry, options);
+    return build_scene(root, file, registry, options);
   } catch (const YAML::Exception& e) {
     throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -27,7 +27,7 @@ Mat3 stress_from_log_conformation(const ConstitutiveModel& model, const Mat3& ps
 Mat3 log_conformation_rate(const ConstitutiveModel& model, const Mat3& psi, const Mat3& L) {
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(psi);
   const Mat3& Q = eig.eigenvectors();
-  const Eigen::Vector3d k = eig.eigenvalues();
+  const Eigen::Vector3d& k = eig.eigenvalues();
   const Eigen::Vector3d e = k.array().exp();
   const double G = model.modulus();
   const Mat3 c = Q * e.asDiagonal() * Q.transpose();
