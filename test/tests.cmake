@@ -56,6 +56,7 @@ mps_add_test(unit_particles_permute unit test/unit/particles_permute_test.cpp TI
 mps_add_test(unit_tool_set unit test/unit/tool_set_test.cpp TIMEOUT 60)
 mps_add_test(unit_constitutive_model unit test/unit/constitutive_model_test.cpp TIMEOUT 60)
 mps_add_test(unit_log_conformation unit test/unit/log_conformation_test.cpp TIMEOUT 60)
+mps_add_test(unit_thread_break unit test/unit/thread_break_test.cpp TIMEOUT 60)
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------

@@ -5,6 +5,7 @@
 #include "mps_sim/effects/contact.hpp"
 #include "mps_sim/effects/elasticity.hpp"
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/effects/thread_break.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/effects/viscosity.hpp"
 
@@ -39,6 +40,8 @@ EffectRegistry EffectRegistry::builtin() {
         [](const ParamReader& p, World& w) { return ViscoelasticStress::create(p, w); });
   r.add("elasticity", 40, [](const ParamReader& p, World& w) { return Elasticity::create(p, w); });
   r.add("contact", 50, [](const ParamReader& p, World& w) { return Contact::create(p, w); });
+  r.add("thread_break", 90,
+        [](const ParamReader& p, World& w) { return ThreadBreak::create(p, w); });
   return r;
 }
 
