@@ -1,7 +1,8 @@
 #pragma once
 // The interface of every non-pressure effect (gravity, viscosity, viscoelastic stress, elasticity,
-// contact, and the thread-break detector, which only watches; next: surface tension, rupture/bleeding, inflow/outflow). An effect exists
-// only if the scene lists it (see EffectRegistry). It may
+// contact, and the thread-break detector, which only watches; next: surface tension,
+// rupture/bleeding, inflow/outflow). An effect exists only if the scene lists it (see
+// EffectRegistry). It may
 //  - own per-particle state (add fields to Particles in its constructor, permuted with the rest),
 //  - add explicit accelerations before the pressure step (Fig. 2, "explicit terms"),
 //  - act on elastic solids in the sub-steps the stepper runs inside each fluid step (stiff solids
