@@ -45,18 +45,18 @@ std::string apply_override(YAML::Node root, const std::string& file,
   if (!part.empty()) parts.push_back(part);
   if (parts.empty()) throw SceneError(file + ": --set " + assignment + ": expected key=value");
   // A list is indexed by a number, and only maps and lists have items.
-  const auto index_in = [&](const YAML::Node& list, const std::string& part) {
-    if (part.empty() || part.size() > 9 || !std::all_of(part.begin(), part.end(), ::isdigit)) {
-      throw SceneError(file + ": --set " + path + ": '" + part +
+  const auto index_in = [&](const YAML::Node& list, const std::string& item) {
+    if (item.empty() || item.size() > 9 || !std::all_of(item.begin(), item.end(), ::isdigit)) {
+      throw SceneError(file + ": --set " + path + ": '" + item +
                        "' is not an item number, and the node there is a list");
     }
-    const std::size_t idx = std::stoul(part);
-    if (idx >= list.size()) throw SceneError(file + ": --set " + path + ": no item " + part);
+    const std::size_t idx = std::stoul(item);
+    if (idx >= list.size()) throw SceneError(file + ": --set " + path + ": no item " + item);
     return idx;
   };
-  const auto check_container = [&](const YAML::Node& node, const std::string& part) {
+  const auto check_container = [&](const YAML::Node& node, const std::string& item) {
     if (node.IsScalar()) {
-      throw SceneError(file + ": --set " + path + ": '" + part + "' is inside a value, not a map");
+      throw SceneError(file + ": --set " + path + ": '" + item + "' is inside a value, not a map");
     }
   };
   // yaml-cpp nodes are handles: walk down by reassigning, then assign the leaf.
