@@ -57,6 +57,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -117,6 +118,14 @@ struct Setting {
 
 Setting baseline() {
   return Setting{};
+}
+
+// s, labelled as the setting `value` of `dial` (and whether --quick runs it).
+Setting on_dial(Setting s, const std::string& dial, const std::string& value, bool quick = false) {
+  s.dial = dial;
+  s.value = value;
+  s.quick = quick;
+  return s;
 }
 
 // The table of dial settings. A new dial is a new block here (and, if it needs a scene key
@@ -204,10 +213,18 @@ struct Context {
   std::map<std::string, Simulated> runs;  // vessel section runs, keyed by their overrides
 };
 
+// What a problem may do to a run besides its overrides: set an initial field before the first
+// step (prepare) and look at the world after every step (watch).
+struct RunHooks {
+  std::function<void(mps::World&)> prepare;
+  std::function<void(const mps::World&)> watch;
+};
+
 Simulated simulate_once(const std::string& scene_file, const std::vector<std::string>& overrides,
-                        double duration) {
+                        double duration, const RunHooks& hooks = {}) {
   const auto registry = mps::EffectRegistry::builtin();
   mps::Scene scene = mps::load_scene(scene_file, registry, overrides);
+  if (hooks.prepare) hooks.prepare(*scene.world);
   Simulated out;
   out.particles = static_cast<long>(scene.world->particles.size());
   out.t_start = scene.world->time;
@@ -221,7 +238,14 @@ Simulated simulate_once(const std::string& scene_file, const std::vector<std::st
   options.duration = duration;  // out_dir empty: no files
   mps::SimulationRun run(scene, options);
   const std::clock_t c0 = std::clock();
-  out.summary = run.run();
+  mps::SimulationRun::StepObserver observer;
+  if (hooks.watch) {
+    observer = [&](const mps::StepReport&) {
+      hooks.watch(*scene.world);
+      return true;
+    };
+  }
+  out.summary = run.run(observer);
   out.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   out.columns = run.probe_columns();
   out.rows = run.probe_rows();
@@ -230,12 +254,13 @@ Simulated simulate_once(const std::string& scene_file, const std::vector<std::st
 }
 
 Simulated simulate(const Context& ctx, const std::string& scene_file,
-                   const std::vector<std::string>& overrides, double duration) {
-  Simulated best = simulate_once(scene_file, overrides, duration);
+                   const std::vector<std::string>& overrides, double duration,
+                   const RunHooks& hooks = {}) {
+  Simulated best = simulate_once(scene_file, overrides, duration, hooks);
   double spent = best.summary.wall_time;
   for (int k = 1; k < ctx.max_repeats && spent < ctx.timing_seconds && best.summary.failure.empty();
        ++k) {
-    const Simulated again = simulate_once(scene_file, overrides, duration);
+    const Simulated again = simulate_once(scene_file, overrides, duration, hooks);
     spent += again.summary.wall_time;
     best.stepping_wall = std::min(best.stepping_wall, again.stepping_wall);
     best.cpu = std::min(best.cpu, again.cpu);
@@ -409,10 +434,8 @@ Setting vessel_baseline() {
 
 std::vector<Setting> vessel_dials() {
   std::vector<Setting> t;
-  auto add = [&](const std::string& dial, const std::string& value, Setting s) {
-    s.dial = dial;
-    s.value = value;
-    t.push_back(std::move(s));
+  auto add = [&](const std::string& dial, const std::string& value, const Setting& s) {
+    t.push_back(on_dial(s, dial, value));
   };
   for (double l0 : {0.0015, 0.001, 0.00075}) {
     Setting s = vessel_baseline();
@@ -532,11 +555,8 @@ Setting wave_baseline() {
 
 std::vector<Setting> wave_dials() {
   std::vector<Setting> t;
-  auto add = [&](const std::string& dial, const std::string& value, Setting s, bool quick) {
-    s.dial = dial;
-    s.value = value;
-    s.quick = quick;
-    t.push_back(std::move(s));
+  auto add = [&](const std::string& dial, const std::string& value, const Setting& s, bool quick) {
+    t.push_back(on_dial(s, dial, value, quick));
   };
   for (double l0 : {0.005, 0.0025, 0.00125}) {
     Setting s = wave_baseline();
@@ -556,58 +576,24 @@ std::vector<Setting> wave_dials() {
   return t;
 }
 
-struct WaveRun {
-  double error = kNaN, stepping_wall = 0.0, cpu = 0.0, sim_time = 0.0;
-  long particles = 0;
-  std::string failure;
-};
-
-WaveRun shear_wave_once(const Setting& setting, const Context& ctx) {
-  const mps::OldroydBShearWave wave;
-  mps::Scene scene = mps::load_scene(ctx.scenes_dir + "/viscoelastic_shear_wave_2d.yaml",
-                                     mps::EffectRegistry::builtin(), setting.overrides());
-  mps::World& w = *scene.world;
-  wave.start(w);
-  WaveRun r;
-  r.particles = static_cast<long>(w.particles.size());
-  double worst = 0.0;
-  const std::clock_t c0 = std::clock();
-  try {
-    for (double t_check = 0.25; t_check <= kWaveDuration + 1e-9; t_check += 0.25) {
-      const auto t0 = std::chrono::steady_clock::now();
-      while (w.time < t_check - 1e-9) scene.stepper->step();
-      r.stepping_wall +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      worst = std::max(worst, std::abs(wave.amplitude(w) - wave.exact_amplitude(w.time)));
-    }
-    r.error = worst / wave.amplitude0;
-  } catch (const mps::SimulationFailure& e) {
-    r.failure = e.what();
-  }
-  r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-  r.sim_time = w.time;
-  return r;
-}
-
 Outcome shear_wave(const Setting& setting, Context& ctx) {
-  WaveRun best = shear_wave_once(setting, ctx);
-  double spent = best.stepping_wall;
-  for (int k = 1; k < ctx.max_repeats && spent < ctx.timing_seconds && best.failure.empty(); ++k) {
-    const WaveRun again = shear_wave_once(setting, ctx);
-    spent += again.stepping_wall;
-    best.stepping_wall = std::min(best.stepping_wall, again.stepping_wall);
-    best.cpu = std::min(best.cpu, again.cpu);
-  }
-  Outcome o;
-  o.particles = best.particles;
-  o.wall_per_sim_second = best.stepping_wall / std::max(1e-12, best.sim_time);
-  o.cpu_per_sim_second = best.cpu / std::max(1e-12, best.sim_time);
+  const mps::OldroydBShearWave wave;
+  double worst = 0.0, next_check = 0.25;  // |A - A_exact|, sampled every 0.25 s
+  RunHooks hooks;
+  hooks.prepare = [&](mps::World& w) {
+    wave.start(w);
+    next_check = 0.25;  // a repeated (timing) run samples again; the max is the same
+  };
+  hooks.watch = [&](const mps::World& w) {
+    if (w.time < next_check - 1e-9) return;
+    worst = std::max(worst, std::abs(wave.amplitude(w) - wave.exact_amplitude(w.time)));
+    next_check += 0.25;
+  };
+  const Simulated s = simulate(ctx, ctx.scenes_dir + "/viscoelastic_shear_wave_2d.yaml",
+                               setting.overrides(), kWaveDuration, hooks);
+  Outcome o = finish(s, kWaveDuration);
   o.reference = "exact Oldroyd-B shear-wave ODE; max |A - A_exact| / A0 over t in [0, 2] s";
-  if (!best.failure.empty()) {
-    o.status = "failed: " + best.failure;
-  } else {
-    o.error = best.error;
-  }
+  if (o.status == "ok") o.error = worst / wave.amplitude0;
   return o;
 }
 
