@@ -391,9 +391,10 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
   }
 }
 
-double body_volume_bound(const BodySpec& b, int d) {
+// The volume of the box [lo, hi] (an area in 2D): a bound on what a body or tool fills.
+double box_volume(const Vec3& lo, const Vec3& hi, int d) {
   double v = 1.0;
-  for (int a = 0; a < d; ++a) v *= std::max(0.0, b.hi[a] - b.lo[a]);
+  for (int a = 0; a < d; ++a) v *= std::max(0.0, hi[a] - lo[a]);
   return v;
 }
 
@@ -466,10 +467,15 @@ std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOp
   }
 }
 
-void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
+// A tool's keys are checked, and its shape read, before the memory estimate (tool_shape).
+std::unique_ptr<Shape> tool_shape(const ParamReader& p, int d, const LoadOptions& options) {
   p.expect_keys({"name", "frame", "material", "shape", "min", "max", "center", "radius", "base",
                  "axis", "length", "open_ends", "layers", "pose", "trajectory", "max_speed",
                  "urdf"});
+  return read_tool_shape(p, d, options);
+}
+
+void read_tool(const ParamReader& p, World& w, const Shape& shape) {
   const int d = w.dimension();
   ToolSet::Tool tool;
   tool.name = p.text("name");
@@ -483,11 +489,10 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
   }
   tool.max_speed = p.positive("max_speed", tool.max_speed);
   if (p.has("pose")) tool.pose = read_pose(p.child("pose"), d);
-  const auto shape = read_tool_shape(p, d, options);
   const int layers = p.integer("layers", 2);
   if (layers < 1) p.fail("layers", "must be >= 1");
   Vec3 lo, hi;
-  shape->bounds(lo, hi);
+  shape.bounds(lo, hi);
   const double l0 = w.spacing;
   std::vector<Vec3> points;
   std::vector<ParticleKind> kinds;
@@ -501,8 +506,8 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
     for (std::int64_t j = k0(1); j <= k1(1); ++j) {
       for (std::int64_t i = k0(0); i <= k1(0); ++i) {
         const Vec3 x((i + 0.5) * l0, (j + 0.5) * l0, d == 3 ? (k + 0.5) * l0 : 0.0);
-        const double sd = shape->signed_distance(x);
-        if (sd >= -eps || !shape->admits(x)) continue;
+        const double sd = shape.signed_distance(x);
+        if (sd >= -eps || !shape.admits(x)) continue;
         points.push_back(x);
         kinds.push_back(sd > -layers * l0 ? ParticleKind::Wall : ParticleKind::Dummy);
         depths.push_back(-sd);
@@ -518,7 +523,7 @@ void read_tool(const ParamReader& p, World& w, const LoadOptions& options) {
     const Eigen::Quaterniond inv = tool.pose.orientation.conjugate();
     for (std::size_t i = 0; i < part.size(); ++i) {
       const Vec3 local = inv * (part.position[i] - tool.pose.position);
-      if (shape->signed_distance(local) < 0.5 * l0) {
+      if (shape.signed_distance(local) < 0.5 * l0) {
         keep[i] = false;
         any = true;
       }
@@ -612,15 +617,15 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     // active: false drops a body (a scene variant, e.g. --set bodies[1].active=false).
     if (!br.flag("active", true)) continue;
     bodies.push_back(read_body(br, w));
-    estimate += body_volume_bound(bodies.back(), d) / std::pow(w.spacing, d);
+    estimate += box_volume(bodies.back().lo, bodies.back().hi, d) / std::pow(w.spacing, d);
   }
   const auto tool_readers = r.sequence("tools");
+  std::vector<std::unique_ptr<Shape>> tool_shapes;
   for (const auto& tp : tool_readers) {  // tools fill their shape's lattice too
+    tool_shapes.push_back(tool_shape(tp, d, options));
     Vec3 lo, hi;
-    read_tool_shape(tp, d, options)->bounds(lo, hi);
-    double v = 1.0;
-    for (int a = 0; a < d; ++a) v *= std::max(0.0, hi[a] - lo[a]);
-    estimate += v / std::pow(w.spacing, d);
+    tool_shapes.back()->bounds(lo, hi);
+    estimate += box_volume(lo, hi, d) / std::pow(w.spacing, d);
   }
   double limit = 0.8 * available_memory_bytes();
   if (r.has("limits")) {
@@ -641,7 +646,9 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   std::unordered_set<LatticeKey, LatticeHash> taken;
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
-  for (const auto& tp : tool_readers) read_tool(tp, w, options);
+  for (std::size_t k = 0; k < tool_readers.size(); ++k) {
+    read_tool(tool_readers[k], w, *tool_shapes[k]);
+  }
   w.particles.add_vector_field(kInitialPosition) = w.particles.position;
   if (w.count(ParticleKind::Fluid) + w.count(ParticleKind::Solid) == 0) {
     r.fail("bodies", "the scene has no fluid or elastic solid particles");
