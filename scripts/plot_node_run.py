@@ -181,26 +181,38 @@ def plot_snapshot(path, fluid, solid, tools, origin, plane, title):
     return path
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def run_arguments(description):
+    """The arguments every node-run plotter takes: the outputs bag, --out, --poses, --at."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("bag")
     ap.add_argument("--out")
     ap.add_argument("--poses", help="bag of the tool poses that drove the run")
     ap.add_argument("--at", type=float, action="append", default=[],
                     help="also a snapshot of the clouds nearest to this simulation time (s)")
+    return ap
+
+
+def open_run(args, who):
+    """(out dir, wrenches, clouds, clock origin, poses) of the run in args.bag."""
+    if not os.path.isfile(args.bag):
+        sys.exit(f"{who}: {args.bag}: no such file")
+    out = args.out or os.path.dirname(os.path.abspath(args.bag))
+    os.makedirs(out, exist_ok=True)
+    wrenches, statuses, clouds = read_outputs(args.bag)
+    origin = clock_origin(statuses, wrenches)
+    poses = read_poses(args.poses) if args.poses else None
+    return out, wrenches, clouds, origin, poses
+
+
+def main():
+    ap = run_arguments(__doc__.split("\n")[0])
     ap.add_argument("--surface", type=float, default=0.15, help="water surface at rest (m)")
     ap.add_argument("--width", type=float, default=0.04, help="tool width (m)")
     ap.add_argument("--density", type=float, default=1000.0)
     ap.add_argument("--g", type=float, default=9.81)
     ap.add_argument("--plane", choices=("xy", "xz", "yz"), default="xy")
     args = ap.parse_args()
-    if not os.path.isfile(args.bag):
-        sys.exit(f"plot_node_run: {args.bag}: no such file")
-    out = args.out or os.path.dirname(os.path.abspath(args.bag))
-    os.makedirs(out, exist_ok=True)
-    wrenches, statuses, clouds = read_outputs(args.bag)
-    origin = clock_origin(statuses, wrenches)
-    poses = read_poses(args.poses) if args.poses else None
+    out, wrenches, clouds, origin, poses = open_run(args, "plot_node_run")
     written = []
     for tool in sorted(wrenches)[:1]:
         written.append(plot_force(out, tool, wrenches[tool], origin, poses, args))

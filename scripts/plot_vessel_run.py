@@ -13,7 +13,6 @@ Writes into DIR (default: the bag's folder):
                         cross-section at x = --section: wall by stress, blood by pressure, tools
 Needs Debian's python3-rosbag, matplotlib and numpy (no roscore).
 """
-import argparse
 import os
 import sys
 
@@ -24,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_node_run import clock_origin, cloud_array, nearest, read_outputs, read_poses  # noqa: E402
+from plot_node_run import cloud_array, nearest, open_run, run_arguments  # noqa: E402
 
 
 def plot_forces(out, wrenches, origin, poses):
@@ -93,20 +92,10 @@ def plot_vessel(path, clouds, origin, section, title):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("bag")
-    ap.add_argument("--out")
-    ap.add_argument("--poses")
-    ap.add_argument("--at", type=float, action="append", default=[])
+    ap = run_arguments(__doc__.split("\n")[0])
     ap.add_argument("--section", type=float, default=0.0335, help="x of the cross-section (m)")
     args = ap.parse_args()
-    if not os.path.isfile(args.bag):
-        sys.exit(f"plot_vessel_run: {args.bag}: no such file")
-    out = args.out or os.path.dirname(os.path.abspath(args.bag))
-    os.makedirs(out, exist_ok=True)
-    wrenches, statuses, clouds = read_outputs(args.bag)
-    origin = clock_origin(statuses, wrenches)
-    poses = read_poses(args.poses) if args.poses else None
+    out, wrenches, clouds, origin, poses = open_run(args, "plot_vessel_run")
     written = [plot_forces(out, wrenches, origin, poses)] if wrenches else []
     if clouds["elastic"]:
         picks = {f"vessel_{t:g}.png": {k: nearest(v, origin, t) for k, v in clouds.items()}
