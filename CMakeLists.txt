@@ -17,6 +17,14 @@ find_package(OpenMP REQUIRED)
 find_package(urdfdom REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# Geometry: patient images (NIfTI), triangle meshes (assimp) and level sets / iso-surfaces (OpenVDB).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+# Debian's NIFTIConfig.cmake names /usr/lib/libznz.so.3.0.0, which the package does not install.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_package(assimp REQUIRED CONFIG)
 
 add_message_files(FILES BleedingEvent.msg SimEvent.msg SimStatus.msg)
 add_service_files(FILES Cut.srv)
@@ -67,8 +75,11 @@ add_library(mps_core
   src/io/csv_writer.cpp
 )
 target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY}
   ${urdfdom_LIBRARIES})
+target_link_libraries(mps_core PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI2_LIBRARY}
+  ${ZNZ_LIBRARY})
 target_compile_options(mps_core PRIVATE -Wall -Wextra)
 
 # ---- the ROS layer: a thin wrapper around the core --------------------------------------------------
