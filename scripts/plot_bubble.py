@@ -15,11 +15,8 @@ Reads probes.csv, events.csv and the VTU frames listed in the .pvd file (ASCII V
 writes them). Needs matplotlib and numpy.
 """
 import argparse
-import csv
-import glob
 import os
-import re
-import xml.etree.ElementTree as ElementTree
+import sys
 
 import matplotlib
 
@@ -27,41 +24,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mps_output import read_csv, read_events, read_frames, read_vtu  # noqa: E402
+
 EVENTS = ("screen_formed", "bubble_burst", "bubble_gone")
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) if r[k] not in ("", "nan") else np.nan for r in rows])
-            for k in rows[0]} if rows else {}
-
-
-def read_events(path):
-    with open(path) as f:
-        return [(float(r["time"]), r["type"]) for r in csv.DictReader(f) if r["type"] in EVENTS]
-
-
-def read_frames(run):
-    pvd = glob.glob(os.path.join(run, "*.pvd"))
-    if not pvd:
-        return []
-    frames = []
-    for ds in ElementTree.parse(pvd[0]).getroot().iter("DataSet"):
-        frames.append((float(ds.get("timestep")), os.path.join(run, ds.get("file"))))
-    return frames
-
-
-def read_vtu(path, names=("position", "material", "kind")):
-    """The named point arrays of an ASCII VTU file."""
-    text = open(path).read()
-    out = {}
-    for name in names:
-        m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
-        if m:
-            out[name] = np.array(m.group(1).split(), dtype=float)
-    out["position"] = out["position"].reshape(-1, 3)
-    return out
 
 
 def plot_path(out, runs):
@@ -74,7 +40,7 @@ def plot_path(out, runs):
         axes[1].plot(t, rise, label=label)
         axes[2].plot(t, probes["aspect_ratio"], label=label)
         axes[3].plot(t, probes["bubble_air"], label=label)
-        for time, kind in events:
+        for time, kind, _ in events:
             for ax in axes:
                 ax.axvline(time, color="C%d" % k, alpha=0.5, lw=0.8, ls={"screen_formed": ":", "bubble_burst": "--",
                                                           "bubble_gone": "-"}[kind])
@@ -99,7 +65,7 @@ def plot_frames(out, run, events, name="bubble_frames.png"):
     if not frames:
         return None
     end = frames[-1][0]
-    burst = next((t for t, k in events if k == "bubble_burst"), end)
+    burst = next((t for t, k, _ in events if k == "bubble_burst"), end)
     wanted = list(np.linspace(0.0, burst, 4)) + [min(burst + 0.01, end), min(burst + 0.05, end)]
     fig, axes = plt.subplots(1, len(wanted), figsize=(2.4 * len(wanted), 3.6))
     for ax, t in zip(axes, wanted):
@@ -140,10 +106,10 @@ def main():
     out = a.out or a.run
     os.makedirs(out, exist_ok=True)
     runs = {"with surface tension" if a.compare else os.path.basename(a.run.rstrip("/")):
-            (read_csv(os.path.join(a.run, "probes.csv")), read_events(os.path.join(a.run, "events.csv")))}
+            (read_csv(os.path.join(a.run, "probes.csv")), read_events(os.path.join(a.run, "events.csv"), EVENTS))}
     if a.compare:
         runs["without"] = (read_csv(os.path.join(a.compare, "probes.csv")),
-                           read_events(os.path.join(a.compare, "events.csv")))
+                           read_events(os.path.join(a.compare, "events.csv"), EVENTS))
     print(plot_path(out, runs))
     print(plot_frames(out, a.run, runs[next(iter(runs))][1]))
     if a.compare:

@@ -19,9 +19,7 @@ DIR defaults to RUN_DIR.
 """
 import argparse
 import csv
-import glob
 import os
-import re
 import sys
 
 import matplotlib
@@ -30,27 +28,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-KIND_FLUID = 0
-
-
-def read_vtu(path):
-    """The ascii VTU of io/vtu_writer: {array name: numpy array} plus 'time' from the file."""
-    text = open(path).read()
-    arrays = {}
-    for m in re.finditer(r'<DataArray[^>]*Name="([a-z_]+)"[^>]*>(.*?)</DataArray>', text, re.S):
-        arrays[m.group(1)] = np.array(m.group(2).split(), dtype=float)
-    arrays["position"] = arrays["position"].reshape(-1, 3)
-    return arrays
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mps_output import KIND_FLUID, read_frames, read_vtu  # noqa: E402
 
 
 def read_series(run_dir):
     """(time, VTU path) of each frame, from the run's PVD collection."""
-    pvd = glob.glob(os.path.join(run_dir, "*.pvd"))
-    if not pvd:
+    series = read_frames(run_dir)
+    if not series:
         sys.exit(f"no .pvd in {run_dir} (run mps_run without --no-frames)")
-    text = open(pvd[0]).read()
-    return [(float(t), os.path.join(run_dir, f))
-            for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text)]
+    return series
 
 
 def read_break_time(run_dir):

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mps_sim/effects/material_keys.hpp"
@@ -52,7 +55,34 @@ std::unique_ptr<Effect> Inflow::create(const ParamReader& params, World& world) 
   s.amplitude = params.number("amplitude", 0.0);
   if (s.amplitude < 0.0 || s.amplitude >= 1.0) params.fail("amplitude", "must be in [0, 1)");
   s.period = params.positive("period", 1.0);
-  return std::make_unique<Inflow>(world, s);
+  try {
+    return std::make_unique<Inflow>(world, s);
+  } catch (const std::invalid_argument& e) {
+    params.fail("region", e.what());
+  }
+}
+
+Inflow::Inflow(World& world, Settings settings) : settings_(settings), l0_(world.spacing) {
+  // One entry per lattice column of the blood in the region (keyed by its rounded lattice
+  // index; the entry keeps the exact coordinates of the lattice).
+  const int a = settings_.axis, t1 = (a + 1) % 3, t2 = (a + 2) % 3;
+  const auto& p = world.particles;
+  std::set<std::pair<long long, long long>> seen;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::Fluid || p.material[i] != settings_.material ||
+        !settings_.region.contains(p.position[i], world.dimension())) {
+      continue;
+    }
+    const double c1 = p.position[i][t1], c2 = p.position[i][t2];  // z is 0 in 2D
+    if (seen.emplace(std::llround(c1 / l0_), std::llround(c2 / l0_)).second) {
+      cross_section_.push_back({c1, c2});
+    }
+  }
+  if (cross_section_.empty()) {
+    throw std::invalid_argument(
+        "the inlet region holds no particle of its material at the start (the inlet's "
+        "cross-section is the blood's there)");
+  }
 }
 
 double Inflow::speed_at(double t) const {
@@ -86,34 +116,22 @@ void Inflow::end_step(const EffectContext& ctx, EventLog& events) {
   }
 }
 
-// One lattice layer over the region's cross-section, `depth` downstream of its upstream face.
+// One lattice layer over the inlet's cross-section, `depth` downstream of its upstream face.
 void Inflow::add_layer(World& world, double depth, const Vec3& velocity) {
-  const int d = world.dimension();
   const FlowBox& b = settings_.region;
-  const int a = settings_.axis;
+  const int a = settings_.axis, t1 = (a + 1) % 3, t2 = (a + 2) % 3;
   const double face = settings_.sign > 0.0 ? b.min[a] : b.max[a];
-  const int t1 = (a + 1) % 3, t2 = (a + 2) % 3;  // the cross-section's axes (z unused in 2D)
-  const auto lattice = [&](int axis) {
-    if (axis >= d) return std::vector<double>{0.0};
-    std::vector<double> c;
-    for (double x = (std::floor(b.min[axis] / l0_) + 0.5) * l0_; x <= b.max[axis]; x += l0_) {
-      if (x >= b.min[axis]) c.push_back(x);
-    }
-    return c;
-  };
   auto& p = world.particles;
   auto& initial = p.vector_field(kInitialPosition);
-  for (const double c1 : lattice(t1)) {
-    for (const double c2 : lattice(t2)) {
-      Vec3 x = Vec3::Zero();
-      x[a] = face + settings_.sign * depth;
-      x[t1] = c1;
-      x[t2] = c2;
-      const Index i = p.add(x, ParticleKind::Fluid, settings_.material);
-      p.velocity[i] = velocity;
-      initial[i] = x;
-      volume_ += particle_volume(world);
-    }
+  for (const auto& [c1, c2] : cross_section_) {
+    Vec3 x = Vec3::Zero();
+    x[a] = face + settings_.sign * depth;
+    x[t1] = c1;
+    x[t2] = c2;
+    const Index i = p.add(x, ParticleKind::Fluid, settings_.material);
+    p.velocity[i] = velocity;
+    initial[i] = x;
+    volume_ += particle_volume(world);
   }
 }
 

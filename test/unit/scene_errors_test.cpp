@@ -183,6 +183,11 @@ TEST(SceneErrors, InflowOutflowValues) {
                "expected +x, -x, +y, -y (got '+z')");
   expect_error(with_line(13, inlet + "+x, amplitude: 1.5}"), "bad.yaml:13: effects[0].amplitude",
                "[0, 1)");
+  // The inlet's cross-section is the blood's in its region at the start: an empty region has none.
+  expect_error(with_line(13,
+                         "  - {type: inflow, material: water, region: {min: [0.5, 0.5], max: "
+                         "[0.6, 0.6]}, speed: 0.1, direction: +x}"),
+               "bad.yaml:13: effects[0].region", "holds no particle of its material");
   expect_error(with_line(13,
                          "  - {type: outflow, material: water, region: {min: [0.3, 0.0], "
                          "max: [0.2, 0.2]}}"),

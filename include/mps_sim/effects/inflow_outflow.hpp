@@ -5,11 +5,16 @@
 //    (+x, -x, +y, ...; amplitude 0: steady). Whenever the upstream-most driven particle is 1.5 l0
 //    or more inside the region's upstream face, a new layer of particles is created on the
 //    lattice l0 upstream of it, so the region stays full and fluid enters at the flow rate u A.
+//    The layer covers the inlet's cross-section: the lattice columns (along the flow) that the
+//    blood fills in the region at the start. A round vessel's inlet is round, a channel's is
+//    its width.
 //  - `outflow`: fluid particles inside the box `region` leave the simulation (the stepper
 //    removes the particles the effect releases).
 // Both count the volume that passed (l0^d per particle): the probes `inflow_volume` and
 // `outflow_volume`. A steady run has the two rates equal and the particle count bounded.
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/scene/param_reader.hpp"
@@ -32,7 +37,9 @@ class Inflow : public Effect {
     double amplitude = 0.0;  // share of the speed
     double period = 1.0;     // s
   };
-  Inflow(World& world, Settings settings) : settings_(settings), l0_(world.spacing) {}
+  // The cross-section is taken from the particles of `material` in the region (none: throws
+  // std::invalid_argument).
+  Inflow(World& world, Settings settings);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "inflow"; }
@@ -47,6 +54,7 @@ class Inflow : public Effect {
 
   Settings settings_;
   double l0_;
+  std::vector<std::array<double, 2>> cross_section_;  // the columns' transverse coordinates
   double volume_ = 0.0;
 };
 
