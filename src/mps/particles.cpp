@@ -13,20 +13,22 @@ Index Particles::add(const Vec3& x, ParticleKind k, Index material_index) {
   material.push_back(material_index);
   on_surface.push_back(0);
   id.push_back(next_id_++);
-  for (auto& [name, f] : scalars_) f.push_back(0.0);
-  for (auto& [name, f] : vectors_) f.push_back(Vec3::Zero());
+  for (auto& [name, f] : scalars_) f.push_back(scalar_initial_.at(name));
+  for (auto& [name, f] : vectors_) f.push_back(vector_initial_.at(name));
   return static_cast<Index>(size() - 1);
 }
 
 std::vector<double>& Particles::add_scalar_field(const std::string& name, double initial) {
   auto& f = scalars_[name];
   f.assign(size(), initial);
+  scalar_initial_[name] = initial;
   return f;
 }
 
 std::vector<Vec3>& Particles::add_vector_field(const std::string& name, const Vec3& initial) {
   auto& f = vectors_[name];
   f.assign(size(), initial);
+  vector_initial_[name] = initial;
   return f;
 }
 

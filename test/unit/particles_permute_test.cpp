@@ -123,6 +123,20 @@ TEST(ParticlesPermute, WrongSizeIsRejected) {
   expect_consistent(p);  // nothing moved
 }
 
+// A particle added after a field exists (an inlet's new blood) takes the field's initial value:
+// -1 is "no solid" in the elasticity's elastic_id and "no tool" in tool_index, where 0 would
+// make the new particle solid 0 or part of tool 0 (an inlet in the 3D aorta blew up that way).
+TEST(ParticlesPermute, AddedParticleTakesTheFieldsInitialValue) {
+  Particles p;
+  p.add(Vec3::Zero(), ParticleKind::Solid, 0);
+  p.add_scalar_field("elastic_id", -1.0)[0] = 0.0;
+  p.add_vector_field("normal", Vec3(0.0, 0.0, 1.0));
+  const Index i = p.add(Vec3::Ones(), ParticleKind::Fluid, 1);
+  EXPECT_EQ(p.scalar_field("elastic_id")[i], -1.0);
+  EXPECT_EQ(p.scalar_field("elastic_id")[0], 0.0);
+  EXPECT_EQ(p.vector_field("normal")[i], Vec3(0.0, 0.0, 1.0));
+}
+
 TEST(ParticlesPermute, UnknownFieldIsAnError) {
   Particles p = make_particles();
   EXPECT_THROW(p.scalar_field("nope"), std::out_of_range);

@@ -42,7 +42,9 @@ class Particles {
   Index add(const Vec3& x, ParticleKind k, Index material_index);
 
   // Per-particle fields owned by effects (conformation tensors, reference neighbours, damage...).
-  // Returned references stay valid until the next add_*_field call.
+  // `initial` is the value of every particle now and of every particle added later (an inlet's
+  // new blood gets elastic_id -1, "no solid", not 0). Returned references stay valid until the
+  // next add_*_field call.
   std::vector<double>& add_scalar_field(const std::string& name, double initial = 0.0);
   std::vector<Vec3>& add_vector_field(const std::string& name, const Vec3& initial = Vec3::Zero());
   std::vector<double>& scalar_field(const std::string& name);
@@ -61,6 +63,8 @@ class Particles {
  private:
   std::map<std::string, std::vector<double>> scalars_;
   std::map<std::string, std::vector<Vec3>> vectors_;
+  std::map<std::string, double> scalar_initial_;  // the value of a particle added later
+  std::map<std::string, Vec3> vector_initial_;
   std::int64_t next_id_ = 0;
   struct Scratch {
     std::vector<Vec3> vec;
