@@ -60,6 +60,9 @@ add_library(mps_core
   src/effects/viscoelastic/constitutive_model.cpp
   src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp
+  src/scene/image_geometry.cpp
+  src/scene/level_set_shape.cpp
+  src/scene/mesh_geometry.cpp
   src/scene/param_reader.cpp
   src/scene/shapes.cpp
   src/scene/scene_loader.cpp

@@ -62,6 +62,11 @@ mps_add_test(unit_viscoelastic_surface_traction unit test/unit/viscoelastic_surf
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)
 mps_add_test(unit_bleeding unit test/unit/bleeding_test.cpp TIMEOUT 60)
+mps_add_test(unit_patient_geometry unit test/unit/patient_geometry_test.cpp TIMEOUT 60)
+if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifticlib
+  target_include_directories(unit_patient_geometry PRIVATE ${NIFTI_INCLUDE_DIR})
+  target_link_libraries(unit_patient_geometry ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})
+endif()
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)

@@ -2,11 +2,16 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_set>
 
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/scene/image_geometry.hpp"
+#include "mps_sim/scene/level_set_shape.hpp"
+#include "mps_sim/scene/mesh_geometry.hpp"
 #include "mps_sim/scene/param_reader.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/shapes.hpp"
@@ -275,10 +280,174 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
   return open;
 }
 
+// ---- patient geometry: shape image (a segmented NIfTI volume) or mesh (STL/OBJ/PLY)
+// ---------------
+
+// The keys of the two geometry shapes (the other shapes reject them).
+constexpr const char* kImageOnlyKeys[] = {"label", "voxel_size"};
+constexpr const char* kGeometryKeys[] = {"file", "scale", "offset", "clip", "position"};
+
+bool is_geometry_shape(const std::string& shape) {
+  return shape == "image" || shape == "mesh";
+}
+
+// A file relative to the scene file's folder (as URDF tool files are).
+std::string relative_to_scene(const ParamReader& p, const std::string& file) {
+  if (file.empty() || file[0] == '/') return file;
+  return (std::filesystem::path(p.file()).parent_path() / file).string();
+}
+
+// What a geometry file is converted with: one conversion per distinct source in a scene load.
+struct GeometrySource {
+  std::string kind, file;
+  ImageGeometryOptions image;  // label, scale (0: the file's units), voxel_size
+  double mesh_scale = 1.0;
+  std::string key() const {
+    std::ostringstream k;
+    k.precision(17);
+    k << kind << '\n'
+      << file << '\n'
+      << (image.label ? std::to_string(*image.label) : std::string("any")) << '\n'
+      << image.scale << '\n'
+      << image.voxel_size << '\n'
+      << mesh_scale;
+    return k.str();
+  }
+};
+
+GeometrySource read_geometry_source(const ParamReader& p) {
+  GeometrySource s;
+  s.kind = p.text("shape");
+  s.file = relative_to_scene(p, p.text("file"));
+  if (s.file.empty()) p.fail("file", "must name a file");
+  if (s.kind == "image") {
+    if (p.has("label")) {
+      s.image.label = p.integer("label", 0);
+      if (*s.image.label == 0)
+        p.fail("label", "label 0 is the background (give the shape's label)");
+    }
+    s.image.scale = p.positive("scale", 0.0);
+    s.image.voxel_size = p.positive("voxel_size", 0.0);
+  } else {
+    for (const char* key : kImageOnlyKeys) {
+      if (p.has(key)) p.fail(key, std::string("only for shape: image"));
+    }
+    s.mesh_scale = p.positive("scale", 1.0);
+  }
+  return s;
+}
+
+// The distances (m) from the file's surface, outside and inside, over which a body or tool needs
+// the level set exact: its own surface lies at the offset, walls reach (layers + dummy_layers) l0
+// outside it (a tool's displacement check l0 more), a hollow body its thickness inside, a block or
+// a tool its layers inside. Beyond these only the sign matters.
+struct GeometryBand {
+  double exterior = 0.0, interior = 0.0;
+};
+GeometryBand geometry_band(const ParamReader& p, double l0) {
+  const double offset = p.number("offset", 0.0);
+  const int layers = std::max(1, p.integer("layers", 2));
+  const int dummy = std::max(0, p.integer("dummy_layers", 2));
+  const double thickness = p.has("thickness") ? std::abs(p.number("thickness")) : 0.0;
+  const double outside = (layers + dummy + 1) * l0;
+  const double inside = std::max(thickness, layers * l0) + l0;
+  return {std::max(0.0, offset + outside), std::max(0.0, inside - offset)};
+}
+
+// Level sets by source for one scene load. Before any body is built, note() gathers the widest
+// band each source is needed over (a vessel wall and its blood share one file), so each file is
+// read and converted once.
+class GeometryCache {
+ public:
+  explicit GeometryCache(double spacing) : spacing_(spacing) {}
+  double spacing() const { return spacing_; }
+  // The level-set voxel: half the spacing. Trilinear sampling of a distance field is exact on
+  // planes; on a surface of curvature radius R it errs by about voxel^2 / (8 R).
+  double voxel() const { return 0.5 * spacing_; }
+
+  void note(const ParamReader& p) {
+    if (!p.has("shape") || !is_geometry_shape(p.text("shape")) || !p.has("file")) return;
+    widen(bands_[read_geometry_source(p).key()], geometry_band(p, spacing_));
+  }
+
+  std::unique_ptr<Shape> shape(const ParamReader& p) {
+    const GeometrySource src = read_geometry_source(p);
+    const Vec3 position = p.vector("position", 3, Vec3::Zero());
+    const double offset = p.number("offset", 0.0);
+    std::optional<ClipBox> clip;
+    if (p.has("clip")) {
+      const ParamReader c = p.child("clip");
+      c.expect_keys({"min", "max"});
+      clip = ClipBox{c.vector("min", 3), c.vector("max", 3)};
+      for (int a = 0; a < 3; ++a) {
+        if (!(clip->max[a] > clip->min[a])) c.fail("max", "must be larger than min on every axis");
+      }
+    }
+    const std::string key = src.key();
+    GeometryBand band = bands_[key];
+    widen(band, geometry_band(p, spacing_));
+    Entry& e = entries_[key];
+    if (!e.level_set || band.exterior > level_set_exterior(*e.level_set) ||
+        band.interior > level_set_interior(*e.level_set)) {
+      try {
+        e.level_set = make_level_set(surface(src), voxel(), band.exterior, band.interior, src.file);
+      } catch (const GeometryError& err) {
+        p.fail(err.key(), err.what());
+      } catch (const std::bad_alloc&) {
+        p.fail("file", src.file + ": out of memory converting the geometry");
+      } catch (const std::exception& err) {  // OpenVDB's and assimp's own exceptions
+        p.fail("file", src.file + ": " + err.what());
+      }
+    }
+    return std::make_unique<LevelSetShape>(e.level_set, position, offset, clip);
+  }
+
+ private:
+  struct Entry {
+    std::shared_ptr<const LevelSet> level_set;
+  };
+  static void widen(GeometryBand& band, const GeometryBand& more) {
+    band.exterior = std::max(band.exterior, more.exterior);
+    band.interior = std::max(band.interior, more.interior);
+  }
+  // The file's surface in world coordinates (m).
+  SurfaceMesh surface(const GeometrySource& src) const {
+    if (src.kind == "mesh") return read_mesh_geometry(src.file, src.mesh_scale);
+    ImageGeometry image = read_image_geometry(src.file, src.image);
+    // Voxels much coarser than the lattice: the particles would resolve the iso-surface's voxel
+    // terraces rather than the vessel. Refused beyond twice the spacing.
+    const double coarsest = image.voxel_size.maxCoeff();
+    if (coarsest > 2.0 * spacing_) {
+      std::ostringstream msg;
+      msg.precision(4);
+      msg << src.file << ": voxels of " << coarsest * 1e3 << " mm are coarser than twice the "
+          << "spacing (" << spacing_ * 1e3 << " mm): resample the segmentation or raise spacing";
+      throw GeometryError(msg.str());
+    }
+    return std::move(image.surface);
+  }
+
+  double spacing_;
+  std::map<std::string, GeometryBand> bands_;
+  std::map<std::string, Entry> entries_;
+};
+
 // The shape keys shared by bodies and tools: box (min, max, open), disc/sphere (center, radius),
-// cylinder/tube (base, axis, radius, length, open_ends). tube is set for a tube.
-std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube) {
+// cylinder/tube (base, axis, radius, length, open_ends), image (file, label, scale, voxel_size,
+// offset, clip, position) and mesh (file, scale, offset, clip, position). tube is set for a tube.
+std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube,
+                                  GeometryCache& geometry) {
   const std::string shape = p.text("shape");
+  if (is_geometry_shape(shape)) {
+    if (d != 3) p.fail("shape", "shape: " + shape + " needs dimension 3");
+    return geometry.shape(p);
+  }
+  for (const char* key : kGeometryKeys) {
+    if (p.has(key)) p.fail(key, std::string("only for shape: image or mesh"));
+  }
+  for (const char* key : kImageOnlyKeys) {
+    if (p.has(key)) p.fail(key, std::string("only for shape: image"));
+  }
   if (shape == "box") {
     const Vec3 lo = p.vector("min", d), hi = p.vector("max", d);
     for (int a = 0; a < d; ++a) {
@@ -297,13 +466,16 @@ std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube) {
     return std::make_unique<CylinderShape>(p.vector("base", d), axis, p.positive("radius"),
                                            p.positive("length"), p.flag("open_ends", false));
   }
-  p.fail("shape", "unknown shape '" + shape + "' (expected box, disc, sphere, cylinder or tube)");
+  p.fail("shape", "unknown shape '" + shape +
+                      "' (expected box, disc, sphere, cylinder, tube, image or mesh)");
 }
 
-BodySpec read_body(const ParamReader& p, const World& w) {
-  p.expect_keys({"name", "material", "shape", "min", "max", "center", "radius", "base", "axis",
-                 "length", "fill", "thickness", "layers", "dummy_layers", "open", "open_ends",
-                 "velocity", "active"});
+BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry) {
+  p.expect_keys({"name",      "material",   "shape",  "min",          "max",
+                 "center",    "radius",     "base",   "axis",         "length",
+                 "fill",      "thickness",  "layers", "dummy_layers", "open",
+                 "open_ends", "velocity",   "active", "file",         "label",
+                 "scale",     "voxel_size", "offset", "clip",         "position"});
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -316,7 +488,7 @@ BodySpec read_body(const ParamReader& p, const World& w) {
            "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
   }
   bool tube = false;
-  b.shape = read_shape(p, d, tube);
+  b.shape = read_shape(p, d, tube, geometry);
   b.hollow = tube;
   const std::string fill = p.text("fill", b.hollow ? "hollow" : "filled");
   if (fill == "block") {
@@ -447,10 +619,11 @@ Pose read_pose(const ParamReader& p, int d) {
 // from `trajectory` (keyframes, interpolated) or, in the ROS node, from tf / PoseStamped.
 // The tool's shape: scene shape keys, or `urdf: {file, link}` (file relative to the scene file;
 // replaced by the robot_description text when the caller gives one).
-std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOptions& options) {
+std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOptions& options,
+                                       GeometryCache& geometry) {
   if (!p.has("urdf")) {
     bool tube = false;
-    return read_shape(p, d, tube);
+    return read_shape(p, d, tube, geometry);
   }
   const ParamReader u = p.child("urdf");
   u.expect_keys({"file", "link"});
@@ -458,10 +631,7 @@ std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOp
   if (!options.robot_description.empty()) {
     return urdf_link_shape(options.robot_description, link, options.robot_description_source);
   }
-  std::string file = u.text("file");
-  if (!file.empty() && file[0] != '/') {
-    file = (std::filesystem::path(p.file()).parent_path() / file).string();
-  }
+  const std::string file = relative_to_scene(p, u.text("file"));
   std::ifstream in(file);
   if (!in) u.fail("file", "cannot open URDF file " + file);
   std::stringstream text;
@@ -474,11 +644,13 @@ std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOp
 }
 
 // A tool's keys are checked, and its shape read, before the memory estimate (tool_shape).
-std::unique_ptr<Shape> tool_shape(const ParamReader& p, int d, const LoadOptions& options) {
-  p.expect_keys({"name", "frame", "material", "shape", "min", "max", "center", "radius", "base",
-                 "axis", "length", "open_ends", "layers", "pose", "trajectory", "max_speed",
-                 "urdf"});
-  return read_tool_shape(p, d, options);
+std::unique_ptr<Shape> tool_shape(const ParamReader& p, int d, const LoadOptions& options,
+                                  GeometryCache& geometry) {
+  p.expect_keys({"name",   "frame",  "material",   "shape",     "min",    "max",
+                 "center", "radius", "base",       "axis",      "length", "open_ends",
+                 "layers", "pose",   "trajectory", "max_speed", "urdf",   "file",
+                 "label",  "scale",  "voxel_size", "offset",    "clip",   "position"});
+  return read_tool_shape(p, d, options, geometry);
 }
 
 void read_tool(const ParamReader& p, World& w, const Shape& shape) {
@@ -618,17 +790,25 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   std::vector<BodySpec> bodies;
   const auto body_readers = r.sequence("bodies");
   if (body_readers.empty()) r.fail("bodies", "at least one body is needed");
+  const auto tool_readers = r.sequence("tools");
+  // Geometry files (shape: image / mesh): the band each is needed over, from every user first.
+  GeometryCache geometry(w.spacing);
+  for (const auto& br : body_readers) {
+    if (br.flag("active", true)) geometry.note(br);
+  }
+  for (const auto& tp : tool_readers) {
+    if (!tp.has("urdf")) geometry.note(tp);
+  }
   double estimate = 0.0;
   for (const auto& br : body_readers) {
     // active: false drops a body (a scene variant, e.g. --set bodies[1].active=false).
     if (!br.flag("active", true)) continue;
-    bodies.push_back(read_body(br, w));
+    bodies.push_back(read_body(br, w, geometry));
     estimate += box_volume(bodies.back().lo, bodies.back().hi, d) / std::pow(w.spacing, d);
   }
-  const auto tool_readers = r.sequence("tools");
   std::vector<std::unique_ptr<Shape>> tool_shapes;
   for (const auto& tp : tool_readers) {  // tools fill their shape's lattice too
-    tool_shapes.push_back(tool_shape(tp, d, options));
+    tool_shapes.push_back(tool_shape(tp, d, options, geometry));
     Vec3 lo, hi;
     tool_shapes.back()->bounds(lo, hi);
     estimate += box_volume(lo, hi, d) / std::pow(w.spacing, d);

@@ -1,0 +1,104 @@
+#include "mps_sim/scene/mesh_geometry.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <unordered_map>
+
+namespace mps {
+
+namespace {
+
+struct VertexKey {
+  float x, y, z;
+  bool operator==(const VertexKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct VertexHash {
+  std::size_t operator()(const VertexKey& k) const {
+    std::uint32_t b[3];
+    std::memcpy(b, &k, sizeof b);
+    return (static_cast<std::size_t>(b[0]) * 73856093u) ^
+           (static_cast<std::size_t>(b[1]) * 19349663u) ^
+           (static_cast<std::size_t>(b[2]) * 83492791u);
+  }
+};
+
+}  // namespace
+
+SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw GeometryError(path + ": cannot open the mesh (no such file)");
+  if (!fs::is_regular_file(path, ec)) throw GeometryError(path + ": not a regular file");
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".stl" && ext != ".obj" && ext != ".ply") {
+    throw GeometryError(path + ": unsupported mesh format '" + ext +
+                        "' (expected .stl, .obj or .ply)");
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw GeometryError(path + ": scale must be > 0", "scale");
+  }
+  Assimp::Importer importer;
+  // Triangulate polygons, join identical vertices, bake node transforms into the vertices.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices);
+  if (!scene) {
+    std::string why = importer.GetErrorString();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    throw GeometryError(path + ": cannot read the mesh (" + (why.empty() ? "unknown error" : why) +
+                        ")");
+  }
+  // Vertices equal in the file are one vertex, also across the file's meshes (STL solids, OBJ
+  // groups), so the closedness check sees shared edges.
+  SurfaceMesh out;
+  std::unordered_map<VertexKey, std::uint32_t, VertexHash> index;
+  std::size_t skipped = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    std::vector<std::uint32_t> local(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw GeometryError(path + ": vertex " + std::to_string(v) + " is not finite");
+      }
+      const auto [it, added] =
+          index.emplace(VertexKey{p.x, p.y, p.z}, static_cast<std::uint32_t>(out.vertices.size()));
+      if (added) out.vertices.push_back(scale * Vec3(p.x, p.y, p.z));
+      local[v] = it->second;
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) {  // points and lines: no surface
+        ++skipped;
+        continue;
+      }
+      const std::array<std::uint32_t, 3> t = {local[face.mIndices[0]], local[face.mIndices[1]],
+                                              local[face.mIndices[2]]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // degenerate
+      out.triangles.push_back(t);
+    }
+  }
+  if (out.triangles.empty()) {
+    throw GeometryError(path + ": empty mesh (no triangles" +
+                        (skipped ? ", only " + std::to_string(skipped) + " points or lines" : "") +
+                        ")");
+  }
+  const std::size_t open = out.open_edges();
+  if (open > 0) {
+    throw GeometryError(path + ": the mesh is not closed: " + std::to_string(open) +
+                        " open edges (edges not shared by exactly two triangles) among " +
+                        std::to_string(out.triangles.size()) + " triangles");
+  }
+  return out;
+}
+
+}  // namespace mps
