@@ -22,7 +22,8 @@ root bend is there so that one clip box cuts both ends open. In metres (defaults
 is the volume's -x and -y faces and leaves the rest alone; the arch's centre is at (0, 0, 0).
 
 The defaults give, at spacing 1 mm with a 3 mm wall (offset 0.003, fill hollow, thickness 0.003),
-about 7,000 blood and 14,000 wall particles (test/unit/patient_geometry_test.cpp checks them).
+7,176 blood and 14,330 wall particles (test/unit/patient_geometry_test.cpp checks them;
+asked for: about 7,000 and 15,000).
 
 Command (from the repository root; numpy and nibabel are Debian's, so use /usr/bin/python3):
   /usr/bin/python3 scripts/make_synthetic_aorta.py [--out-dir config/geometry] [--radius 4.0] ...

@@ -19,6 +19,7 @@ class LevelSet {
   openvdb::FloatGrid::Ptr grid;
   Vec3 lo, hi;  // the surface's bounds
   double exterior = 0.0, interior = 0.0;
+  Vec3 reach_lo, reach_hi;  // beyond this box every value is the exterior background
 };
 
 namespace {
@@ -79,18 +80,19 @@ bool ClipBox::contains(const Vec3& x) const {
   return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
 }
 
-std::shared_ptr<const LevelSet> make_level_set(const SurfaceMesh& mesh, double voxel,
-                                               double exterior, double interior,
-                                               const std::string& source) {
-  static std::once_flag init;
-  std::call_once(init, [] { openvdb::initialize(); });
+double level_set_voxels(const SurfaceMesh& mesh, double voxel, double exterior, double interior) {
+  const double ex = std::max(exterior, 0.0) / voxel + kBandMargin;
+  const double in = std::max(interior, 0.0) / voxel + kBandMargin;
+  return mesh.area() * (ex + in) / (voxel * voxel);
+}
+
+void check_level_set(const SurfaceMesh& mesh, double voxel, double exterior, double interior,
+                     const std::string& source) {
   if (mesh.empty()) throw GeometryError(source + ": the surface has no faces");
   if (!(voxel > 0.0) || !std::isfinite(voxel)) {
     throw GeometryError(source + ": level-set voxel must be > 0");
   }
-  const float ex = static_cast<float>(std::max(exterior, 0.0) / voxel) + kBandMargin;
-  const float in = static_cast<float>(std::max(interior, 0.0) / voxel) + kBandMargin;
-  const double band_voxels = mesh.area() * (ex + in) / (voxel * voxel);
+  const double band_voxels = level_set_voxels(mesh, voxel, exterior, interior);
   if (!(band_voxels < kMaxBandVoxels)) {
     Vec3 lo, hi;
     mesh.bounds(lo, hi);
@@ -99,9 +101,19 @@ std::shared_ptr<const LevelSet> make_level_set(const SurfaceMesh& mesh, double v
     msg << source << ": the surface (" << (hi - lo).x() << " x " << (hi - lo).y() << " x "
         << (hi - lo).z() << " m, " << mesh.area() << " m^2) needs about " << band_voxels
         << " level-set voxels of " << voxel << " m, more than " << kMaxBandVoxels
-        << " (is the scale right?)";
-    throw GeometryError(msg.str(), "scale");
+        << " (check scale, offset and thickness)";
+    throw GeometryError(msg.str());
   }
+}
+
+std::shared_ptr<const LevelSet> make_level_set(const SurfaceMesh& mesh, double voxel,
+                                               double exterior, double interior,
+                                               const std::string& source) {
+  static std::once_flag init;
+  std::call_once(init, [] { openvdb::initialize(); });
+  check_level_set(mesh, voxel, exterior, interior, source);
+  const float ex = static_cast<float>(std::max(exterior, 0.0) / voxel) + kBandMargin;
+  const float in = static_cast<float>(std::max(interior, 0.0) / voxel) + kBandMargin;
   const openvdb::math::Transform::Ptr xform =
       openvdb::math::Transform::createLinearTransform(voxel);
   std::vector<openvdb::Vec3s> points;
@@ -121,6 +133,9 @@ std::shared_ptr<const LevelSet> make_level_set(const SurfaceMesh& mesh, double v
   mesh.bounds(ls->lo, ls->hi);
   ls->exterior = exterior;
   ls->interior = interior;
+  const double reach = (ex + 1.0) * voxel;
+  ls->reach_lo = ls->lo - Vec3::Constant(reach);
+  ls->reach_hi = ls->hi + Vec3::Constant(reach);
   ++g_conversions;
   return ls;
 }
@@ -139,14 +154,22 @@ std::size_t level_set_conversions() {
 
 LevelSetShape::LevelSetShape(std::shared_ptr<const LevelSet> level_set, const Vec3& position,
                              double offset, std::optional<ClipBox> clip)
-    : level_set_(std::move(level_set)), position_(position), offset_(offset), clip_(clip) {}
+    : level_set_(std::move(level_set)),
+      position_(position),
+      offset_(offset),
+      clip_(std::move(clip)) {}
 
 double LevelSetShape::signed_distance(const Vec3& x) const {
   // The tree-based sampler (no accessor cache) is safe to use from several threads at once.
   const openvdb::FloatGrid& grid = *level_set_->grid;
+  const Vec3 local = x - position_;
+  // Far from the surface (or at coordinates too large for the grid's integer index): outside.
+  if (!((local.array() >= level_set_->reach_lo.array()).all() &&
+        (local.array() <= level_set_->reach_hi.array()).all())) {
+    return grid.background() - offset_;
+  }
   const openvdb::tools::GridSampler<openvdb::FloatTree, openvdb::tools::BoxSampler> sampler(
       grid.constTree(), grid.transform());
-  const Vec3 local = x - position_;
   return sampler.wsSample(openvdb::Vec3d(local.x(), local.y(), local.z())) - offset_;
 }
 

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -365,6 +366,12 @@ class GeometryCache {
   // planes; on a surface of curvature radius R it errs by about voxel^2 / (8 R).
   double voxel() const { return 0.5 * spacing_; }
 
+  // Called before each conversion with the lattice points the body may take and the level set's
+  // bytes (it throws when the scene would be too large).
+  void set_budget(std::function<void(double lattice_points, double bytes)> budget) {
+    budget_ = std::move(budget);
+  }
+
   void note(const ParamReader& p) {
     if (!p.has("shape") || !is_geometry_shape(p.text("shape")) || !p.has("file")) return;
     widen(bands_[read_geometry_source(p).key()], geometry_band(p, spacing_));
@@ -390,7 +397,27 @@ class GeometryCache {
     if (!e.level_set || band.exterior > level_set_exterior(*e.level_set) ||
         band.interior > level_set_interior(*e.level_set)) {
       try {
-        e.level_set = make_level_set(surface(src), voxel(), band.exterior, band.interior, src.file);
+        if (!e.surface) e.surface = std::make_shared<const SurfaceMesh>(surface(src));
+        check_level_set(*e.surface, voxel(), band.exterior, band.interior, src.file);
+        // The scene's memory check sees this body and its level set before they are made.
+        if (budget_) {
+          Vec3 lo, hi;
+          e.surface->bounds(lo, hi);
+          const double reach = std::max(offset, 0.0) + band.exterior;
+          lo = (lo + position).array() - reach;
+          hi = (hi + position).array() + reach;
+          if (clip) {
+            lo = lo.cwiseMax(clip->min);
+            hi = hi.cwiseMin(clip->max);
+          }
+          const Vec3 size = (hi - lo).cwiseMax(0.0);
+          budget_(size.prod() / std::pow(spacing_, 3),
+                  kLevelSetBytesPerVoxel *
+                      level_set_voxels(*e.surface, voxel(), band.exterior, band.interior));
+        }
+        e.level_set = make_level_set(*e.surface, voxel(), band.exterior, band.interior, src.file);
+      } catch (const SceneError&) {
+        throw;  // the memory check's
       } catch (const GeometryError& err) {
         p.fail(err.key(), err.what());
       } catch (const std::bad_alloc&) {
@@ -404,6 +431,7 @@ class GeometryCache {
 
  private:
   struct Entry {
+    std::shared_ptr<const SurfaceMesh> surface;
     std::shared_ptr<const LevelSet> level_set;
   };
   static void widen(GeometryBand& band, const GeometryBand& more) {
@@ -428,6 +456,7 @@ class GeometryCache {
   }
 
   double spacing_;
+  std::function<void(double, double)> budget_;
   std::map<std::string, GeometryBand> bands_;
   std::map<std::string, Entry> entries_;
 };
@@ -791,15 +820,40 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   const auto body_readers = r.sequence("bodies");
   if (body_readers.empty()) r.fail("bodies", "at least one body is needed");
   const auto tool_readers = r.sequence("tools");
-  // Geometry files (shape: image / mesh): the band each is needed over, from every user first.
+  double limit = 0.8 * available_memory_bytes();
+  if (r.has("limits")) {
+    const ParamReader lp = r.child("limits");
+    lp.expect_keys({"max_memory_gb"});
+    limit = lp.positive("max_memory_gb", limit / (1ULL << 30)) * (1ULL << 30);
+  }
+  double estimate = 0.0;    // lattice points the bodies and tools may take
+  double level_sets = 0.0;  // bytes of the geometry files' level sets
+  const auto check_memory = [&](double particles) {
+    const double need = estimated_bytes(static_cast<std::size_t>(std::min(particles, 1e15)), d,
+                                        w.radii.largest() + settings.neighbors.skin) +
+                        level_sets;
+    if (need > limit) {
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "scene too large: about " << particles << " particles need an estimated "
+          << need / (1ULL << 30) << " GiB, more than the " << limit / (1ULL << 30)
+          << " GiB allowed (available memory or limits.max_memory_gb)";
+      r.fail("spacing", msg.str());
+    }
+  };
+  // Geometry files (shape: image / mesh): the band each is needed over, from every user first;
+  // each conversion is checked against the memory limit before it is done.
   GeometryCache geometry(w.spacing);
+  geometry.set_budget([&](double lattice_points, double bytes) {
+    level_sets += bytes;
+    check_memory(estimate + lattice_points);
+  });
   for (const auto& br : body_readers) {
     if (br.flag("active", true)) geometry.note(br);
   }
   for (const auto& tp : tool_readers) {
     if (!tp.has("urdf")) geometry.note(tp);
   }
-  double estimate = 0.0;
   for (const auto& br : body_readers) {
     // active: false drops a body (a scene variant, e.g. --set bodies[1].active=false).
     if (!br.flag("active", true)) continue;
@@ -813,22 +867,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     tool_shapes.back()->bounds(lo, hi);
     estimate += box_volume(lo, hi, d) / std::pow(w.spacing, d);
   }
-  double limit = 0.8 * available_memory_bytes();
-  if (r.has("limits")) {
-    const ParamReader lp = r.child("limits");
-    lp.expect_keys({"max_memory_gb"});
-    limit = lp.positive("max_memory_gb", limit / (1ULL << 30)) * (1ULL << 30);
-  }
-  const double need = estimated_bytes(static_cast<std::size_t>(std::min(estimate, 1e15)), d,
-                                      w.radii.largest() + settings.neighbors.skin);
-  if (need > limit) {
-    std::ostringstream msg;
-    msg.precision(3);
-    msg << "scene too large: about " << estimate << " particles need an estimated "
-        << need / (1ULL << 30) << " GiB, more than the " << limit / (1ULL << 30)
-        << " GiB allowed (available memory or limits.max_memory_gb)";
-    r.fail("spacing", msg.str());
-  }
+  check_memory(estimate);
   std::unordered_set<LatticeKey, LatticeHash> taken;
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);

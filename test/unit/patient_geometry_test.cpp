@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <random>
@@ -35,7 +36,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // A fresh folder for one test's files.
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
+  fs::path dir =
       fs::temp_directory_path() / ("mps_geometry_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -769,8 +770,24 @@ TEST(PatientGeometry, BadMeshFiles) {
   expect_geometry_error(dir, mesh_body("empty.stl"), kBodyLine, "file", d + "empty.stl", "");
   // A scale that makes the surface kilometres wide is refused before it exhausts memory.
   write_obj(dir / "cube.obj", cube());
-  expect_geometry_error(dir, mesh_body("cube.obj", ", scale: 1000.0"), kBodyLine, "scale",
-                        d + "cube.obj", "is the scale right?");
+  expect_geometry_error(dir, mesh_body("cube.obj", ", scale: 1000.0"), kBodyLine, "file",
+                        d + "cube.obj", "check scale, offset and thickness");
+  expect_geometry_error(dir, mesh_body("cube.obj", ", scale: 0.01, offset: 1.0e300"), kBodyLine,
+                        "file", d + "cube.obj", "check scale, offset and thickness");
+  // A body far larger than the memory limit allows (a 1 cm cube at l0 = 0.1 mm: 10^6 lattice
+  // points) is refused by the scene's memory check before its level set is made.
+  const std::size_t before = level_set_conversions();
+  const fs::path scene = dir / "fine.yaml";
+  write_text(scene, scene_text(1e-4, mesh_body("cube.obj", ", scale: 0.01")) +
+                        "limits: {max_memory_gb: 0.1}\n");
+  try {
+    load_scene(scene.string(), EffectRegistry::builtin());
+    ADD_FAILURE() << "loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(scene.string() + ":3: spacing: scene too large", 0), 0u)
+        << e.what();
+  }
+  EXPECT_EQ(level_set_conversions(), before);
 }
 
 TEST(PatientGeometry, GeometryKeys) {

@@ -52,6 +52,15 @@ class LevelSet;
 std::shared_ptr<const LevelSet> make_level_set(const SurfaceMesh& mesh, double voxel,
                                                double exterior, double interior,
                                                const std::string& source);
+// About how many voxels make_level_set would make for these arguments (its band times the
+// surface's area), so that a caller can refuse a conversion before doing it.
+double level_set_voxels(const SurfaceMesh& mesh, double voxel, double exterior, double interior);
+// Throws the GeometryError make_level_set would throw for these arguments (no faces, a bad voxel,
+// a band of more than 10^8 voxels), without converting anything.
+void check_level_set(const SurfaceMesh& mesh, double voxel, double exterior, double interior,
+                     const std::string& source);
+// Bytes per level-set voxel to budget (a float, and OpenVDB's partly filled leaves).
+inline constexpr double kLevelSetBytesPerVoxel = 16.0;
 // The exact band of a level set (m), as asked for.
 double level_set_exterior(const LevelSet& level_set);
 double level_set_interior(const LevelSet& level_set);
