@@ -445,6 +445,41 @@ TEST(PatientGeometry, MeshSphereWallAndShell) {
   EXPECT_NEAR(static_cast<double>(s.world->count(ParticleKind::Solid)), shell, 0.04 * shell);
 }
 
+// A tool may use patient geometry too: a mesh sphere in the tool frame, placed by its pose, with
+// its outer `layers` as wall particles and the core dummy.
+TEST(PatientGeometry, MeshTool) {
+  const fs::path dir = temp_dir("tool");
+  const double r = 5.0, l0 = 1e-3;
+  write_stl_ascii(dir / "tip.stl", icosphere(Vec3::Zero(), r, 3));
+  std::string scene = scene_text(l0,
+                                 "  - {name: blood, material: blood, shape: box, "
+                                 "min: [-0.02, -0.02, -0.02], max: [0.02, 0.0, 0.02]}\n");
+  // The blood below the tool (y < 0), and a tool material among the scene's materials.
+  scene.replace(scene.find("bodies:"), 7, "  steel: {behaviour: kinematic_tool}\nbodies:");
+  scene +=
+      "tools:\n  - {name: tip, material: steel, shape: mesh, file: tip.stl, scale: 0.001,\n"
+      "     layers: 2, pose: {position: [0.0, 0.01, 0.0]}}\n";
+  const Scene s = load(dir / "scene.yaml", scene);
+  const World& w = *s.world;
+  // The tool's lattice is in its own frame, where the ball is centred on a lattice cell's corner:
+  // 552 points, 5 % more than its 524 l0^3 (R = 5 l0 is a small ball). The level set's count
+  // equals the exact one but for points within its error of the surface.
+  const std::size_t exact = lattice_count(l0, Vec3::Constant(-0.006), Vec3::Constant(0.006),
+                                          [&](const Vec3& x) { return x.norm() < r * 1e-3; });
+  const double tool =
+      static_cast<double>(w.count(ParticleKind::Wall) + w.count(ParticleKind::Dummy));
+  EXPECT_NEAR(tool, static_cast<double>(exact), 0.01 * static_cast<double>(exact));
+  for (std::size_t i = 0; i < w.particles.size(); ++i) {
+    const double d = (w.particles.position[i] - Vec3(0.0, 0.01, 0.0)).norm() - r * 1e-3;
+    if (w.particles.kind[i] == ParticleKind::Wall) {
+      EXPECT_GT(d, -2 * l0 - 0.05 * l0);
+      EXPECT_LT(d, 0.05 * l0);
+    } else if (w.particles.kind[i] == ParticleKind::Dummy) {
+      EXPECT_LT(d, -2 * l0 + 0.05 * l0);
+    }
+  }
+}
+
 // ---- volumes: a ball ---------------------------------------------------------------------------
 
 TEST(PatientGeometry, ImageBallSignedDistanceAndAffine) {

@@ -1,5 +1,5 @@
-# Patient geometry (fuzz seed): the synthetic aorta's volume and its STL (paths from the
-# repository root, where scripts/fuzz.sh runs), a wall shell and a blood fill, both clipped open.
+# Patient geometry (fuzz seed): the synthetic aorta's volume and its STL (paths relative to the
+# repository root: the fuzzer loads every input as fuzz.yaml there), a wall shell and a blood fill.
 name: patient_geometry_3d
 dimension: 3
 spacing: 0.002
