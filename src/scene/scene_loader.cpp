@@ -281,8 +281,7 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
   return open;
 }
 
-// ---- patient geometry: shape image (a segmented NIfTI volume) or mesh (STL/OBJ/PLY)
-// ---------------
+// ---- patient geometry: shape image (a NIfTI label volume) or mesh (STL/OBJ/PLY) -------------
 
 // The keys of the two geometry shapes (the other shapes reject them).
 constexpr const char* kImageOnlyKeys[] = {"label", "voxel_size"};
@@ -296,6 +295,13 @@ bool is_geometry_shape(const std::string& shape) {
 std::string relative_to_scene(const ParamReader& p, const std::string& file) {
   if (file.empty() || file[0] == '/') return file;
   return (std::filesystem::path(p.file()).parent_path() / file).string();
+}
+
+// A geometry file relative to the scene file, "a/b/../c" written "a/c" (for messages and the
+// cache, which then sees one file however it is named).
+std::string geometry_file(const ParamReader& p, const std::string& file) {
+  if (file.empty()) return file;
+  return std::filesystem::path(relative_to_scene(p, file)).lexically_normal().string();
 }
 
 // What a geometry file is converted with: one conversion per distinct source in a scene load.
@@ -319,7 +325,7 @@ struct GeometrySource {
 GeometrySource read_geometry_source(const ParamReader& p) {
   GeometrySource s;
   s.kind = p.text("shape");
-  s.file = relative_to_scene(p, p.text("file"));
+  s.file = geometry_file(p, p.text("file"));
   if (s.file.empty()) p.fail("file", "must name a file");
   if (s.kind == "image") {
     if (p.has("label")) {

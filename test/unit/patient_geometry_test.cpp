@@ -774,7 +774,7 @@ TEST(PatientGeometry, BadImageFiles) {
   expect_geometry_error(dir, image_body("frames.nii"), kBodyLine, "file", d + "frames.nii",
                         "expected one 3D segmentation");
   // A folder is not a file.
-  expect_geometry_error(dir, image_body("."), kBodyLine, "file", d + ".", "not a regular file");
+  expect_geometry_error(dir, image_body("."), kBodyLine, "file", d, "not a regular file");
 }
 
 TEST(PatientGeometry, BadMeshFiles) {
