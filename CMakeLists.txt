@@ -41,6 +41,7 @@ add_library(mps_core
   src/mps/particles.cpp
   src/mps/neighbor_search.cpp
   src/mps/reference_density.cpp
+  src/mps/surface_mesh.cpp
   src/pressure/ppe_system.cpp
   src/pressure/surface_detector.cpp
   src/pressure/pressure_solver.cpp

@@ -12,23 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/mps/surface_mesh.hpp"
 #include "mps_sim/scene/shapes.hpp"
 
 namespace mps {
-
-// A surface in world coordinates (metres): triangles and quads (the iso-surface gives both) over
-// shared vertices.
-struct SurfaceMesh {
-  std::vector<Vec3> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::array<std::uint32_t, 4>> quads;
-
-  bool empty() const { return triangles.empty() && quads.empty(); }
-  void bounds(Vec3& lo, Vec3& hi) const;
-  double area() const;
-  // The number of edges not shared by exactly two faces (0 for a closed surface).
-  std::size_t open_edges() const;
-};
 
 // Bad geometry input. The message names the file; key() is the scene key to blame.
 class GeometryError : public std::runtime_error {

@@ -1,0 +1,27 @@
+#pragma once
+// A closed surface of triangles and quads over shared vertices, in world coordinates (metres):
+// what patient geometry is read into (scene/image_geometry, scene/mesh_geometry) and what the
+// display surface of the particles is (io/particle_surface). OpenVDB's meshers give both kinds of
+// faces.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mps_sim/mps/types.hpp"
+
+namespace mps {
+
+struct SurfaceMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::array<std::uint32_t, 4>> quads;
+
+  bool empty() const { return triangles.empty() && quads.empty(); }
+  void bounds(Vec3& lo, Vec3& hi) const;
+  double area() const;
+  // The number of edges not shared by exactly two faces (0 for a closed surface).
+  std::size_t open_edges() const;
+};
+
+}  // namespace mps
