@@ -8,8 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(ROS_COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs std_srvs tf2_ros diagnostic_updater
-  nodelet)
+set(ROS_COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs std_srvs tf2_ros
+  diagnostic_updater nodelet)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -73,6 +73,7 @@ add_library(mps_core
   src/sim/simulation_run.cpp
   src/io/vtu_writer.cpp
   src/io/csv_writer.cpp
+  src/io/particle_surface.cpp
 )
 target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR})

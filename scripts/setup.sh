@@ -16,6 +16,7 @@ PACKAGES=(
   # Debian's own ROS 1: the node, its messages, tf2, diagnostics, nodelet, bags and rostest
   ros-base-dev ros-message-generation ros-std-msgs libstd-srvs-dev python3-std-srvs
   ros-sensor-msgs ros-geometry-msgs python3-geometry-msgs python3-sensor-msgs
+  libvisualization-msgs-dev python3-visualization-msgs   # the display surface (Marker)
   libtf2-ros-dev libtf2-eigen-dev libdiagnostic-updater-dev libnodeletlib-dev pluginlib-dev
   librosbag-dev python3-rosbag python3-tf2-msgs librostest-dev python3-rostest rosbash
 )

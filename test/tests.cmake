@@ -62,6 +62,7 @@ mps_add_test(unit_viscoelastic_surface_traction unit test/unit/viscoelastic_surf
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)
 mps_add_test(unit_bleeding unit test/unit/bleeding_test.cpp TIMEOUT 60)
+mps_add_test(unit_particle_surface unit test/unit/particle_surface_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)

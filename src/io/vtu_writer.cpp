@@ -56,8 +56,51 @@ void write_vtu(const std::string& path, const World& world) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-void PvdSeries::add(double time, const std::string& vtu_relative_path) {
-  frames_.emplace_back(time, vtu_relative_path);
+void write_vtp(const std::string& path, const std::vector<MaterialSurface>& surfaces) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write VTP file");
+  std::size_t points = 0, polys = 0;
+  for (const auto& s : surfaces) {
+    points += s.mesh.vertices.size();
+    polys += s.mesh.triangles.size();
+  }
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
+      << "<Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+      << "NumberOfStrips=\"0\" NumberOfPolys=\"" << polys << "\">\n";
+  out << "<CellData Scalars=\"material\">\n"
+      << "<DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">\n";
+  for (const auto& s : surfaces) {
+    for (std::size_t k = 0; k < s.mesh.triangles.size(); ++k) {
+      out << s.material << (k % 32 == 31 ? '\n' : ' ');
+    }
+    out << '\n';
+  }
+  out << "</DataArray>\n</CellData>\n<Points>\n"
+      << "<DataArray type=\"Float32\" Name=\"position\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
+  for (const auto& s : surfaces) {
+    for (const auto& v : s.mesh.vertices) {
+      out << static_cast<float>(v.x()) << ' ' << static_cast<float>(v.y()) << ' '
+          << static_cast<float>(v.z()) << '\n';
+    }
+  }
+  out << "</DataArray>\n</Points>\n<Polys>\n"
+      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  std::size_t base = 0;
+  for (const auto& s : surfaces) {
+    for (const auto& t : s.mesh.triangles) {
+      out << base + t[0] << ' ' << base + t[1] << ' ' << base + t[2] << '\n';
+    }
+    base += s.mesh.vertices.size();
+  }
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < polys; ++k) out << 3 * (k + 1) << (k % 16 == 15 ? '\n' : ' ');
+  out << "\n</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+void PvdSeries::add(double time, const std::string& relative_path) {
+  frames_.emplace_back(time, relative_path);
   const std::string tmp = path_ + ".tmp";
   {
     std::ofstream out(tmp);

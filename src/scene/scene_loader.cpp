@@ -189,15 +189,73 @@ KernelRadii read_kernel(const ParamReader& r) {
   return k;
 }
 
-OutputSettings read_output(const ParamReader& r) {
+// The materials meshed unless output.surface.materials says: the fluids (the blood), else the
+// elastic solids.
+std::vector<std::string> default_surface_materials(const std::vector<Material>& materials) {
+  std::vector<std::string> names;
+  for (const Behaviour b : {Behaviour::Fluid, Behaviour::ElasticSolid}) {
+    for (const auto& m : materials) {
+      if (m.behaviour == b) names.push_back(m.name);
+    }
+    if (!names.empty()) break;
+  }
+  return names;
+}
+
+// output.surface: `true`/`false`, or a mapping (then enabled unless it says enabled: false).
+SurfaceSettings read_surface(const ParamReader& out, const std::vector<Material>& materials) {
+  SurfaceSettings s;
+  if (out.has("surface") && out.node()["surface"].IsScalar()) {
+    s.enabled = out.flag("surface", false);
+  } else if (out.has("surface")) {
+    const ParamReader p = out.child("surface");
+    p.expect_keys(
+        {"enabled", "materials", "voxel_size", "radius", "smoothing", "offset", "adaptivity"});
+    s.enabled = p.flag("enabled", true);
+    if (p.has("materials")) {
+      s.materials = p.names("materials");
+      if (s.materials.empty()) p.fail("materials", "list at least one material");
+      for (std::size_t k = 0; k < s.materials.size(); ++k) {
+        const std::string& m = s.materials[k];
+        if (std::find(s.materials.begin(), s.materials.begin() + k, m) != s.materials.begin() + k) {
+          p.fail("materials", "material '" + m + "' is listed twice");
+        }
+        if (std::none_of(materials.begin(), materials.end(),
+                         [&](const Material& x) { return x.name == m; })) {
+          std::string known;
+          for (const auto& x : materials) known += (known.empty() ? "" : ", ") + x.name;
+          p.fail("materials", "unknown material '" + m + "' (materials: " + known + ")");
+        }
+      }
+    }
+    s.voxel_size = p.number("voxel_size", s.voxel_size);
+    s.radius = p.number("radius", s.radius);
+    s.smoothing = p.integer("smoothing", s.smoothing);
+    s.offset = p.number("offset", s.offset);
+    s.adaptivity = p.number("adaptivity", s.adaptivity);
+    const std::string bad = ParticleSurface::check(s);
+    if (!bad.empty()) {
+      const auto colon = bad.find(':');
+      p.fail(bad.substr(0, colon), bad.substr(colon + 2));
+    }
+  }
+  if (s.materials.empty()) s.materials = default_surface_materials(materials);
+  return s;
+}
+
+OutputSettings read_output(const ParamReader& r, const std::vector<Material>& materials) {
   OutputSettings o;
-  if (!r.has("output")) return o;
+  if (!r.has("output")) {
+    o.surface.materials = default_surface_materials(materials);
+    return o;
+  }
   const ParamReader p = r.child("output");
-  p.expect_keys({"frame_interval", "vtu", "probe_every"});
+  p.expect_keys({"frame_interval", "vtu", "probe_every", "surface"});
   o.frame_interval = p.positive("frame_interval", o.frame_interval);
   o.vtu = p.flag("vtu", o.vtu);
   o.probe_every = p.integer("probe_every", o.probe_every);
   if (o.probe_every < 1) p.fail("probe_every", "must be >= 1");
+  o.surface = read_surface(p, materials);
   return o;
 }
 
@@ -612,7 +670,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   settings.collision = read_collision(r);
   settings.neighbors = read_neighbors(r);
   settings.stability = read_stability(r);
-  scene.output = read_output(r);
+  scene.output = read_output(r, w.materials);
 
   // Bodies: estimate memory up front, then fill the lattice.
   std::vector<BodySpec> bodies;

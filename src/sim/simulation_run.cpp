@@ -44,23 +44,46 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
 
   const bool files = !options_.out_dir.empty();
   const bool frames = files && options_.write_frames && scene_.output.vtu;
+  // Surfaces only when asked for: otherwise nothing is built, allocated or timed.
+  const bool surfaces =
+      files && options_.write_frames && (options_.surface || scene_.output.surface.enabled);
   std::unique_ptr<CsvWriter> probe_csv;
-  std::unique_ptr<PvdSeries> pvd;
+  std::unique_ptr<PvdSeries> pvd, surface_pvd;
+  std::unique_ptr<ParticleSurface> surface;
+  std::vector<MaterialSurface> meshes;
   if (files) {
     fs::create_directories(fs::path(options_.out_dir) / "frames");
     probe_csv = std::make_unique<CsvWriter>(options_.out_dir + "/probes.csv", columns_);
     if (frames) pvd = std::make_unique<PvdSeries>(options_.out_dir + "/" + scene_.name + ".pvd");
   }
+  if (surfaces) {
+    surface = std::make_unique<ParticleSurface>(scene_.output.surface, world.spacing);
+    surface_pvd = std::make_unique<PvdSeries>(options_.out_dir + "/surface.pvd");
+    for (const auto& name : scene_.output.surface.materials) {
+      meshes.push_back({world.material_index(name), name, {}});
+    }
+  }
   int frame = 0;
   double next_frame = world.time;
   auto write_frame = [&]() {
-    if (!frames) return;
-    const auto t0 = Clock::now();
+    if (!frames && !surfaces) return;
     char name[64];
-    std::snprintf(name, sizeof name, "frames/frame_%05d.vtu", frame++);
-    write_vtu(options_.out_dir + "/" + name, world);
-    pvd->add(world.time, name);
-    s.output_time += since(t0);
+    if (surfaces) {
+      for (auto& m : meshes) m.mesh = surface->build(world, m.material);
+      const auto t0 = Clock::now();
+      std::snprintf(name, sizeof name, "frames/surface_%05d.vtp", frame);
+      write_vtp(options_.out_dir + "/" + name, meshes);
+      surface_pvd->add(world.time, name);
+      s.output_time += since(t0);
+    }
+    if (frames) {
+      const auto t0 = Clock::now();
+      std::snprintf(name, sizeof name, "frames/frame_%05d.vtu", frame);
+      write_vtu(options_.out_dir + "/" + name, world);
+      pvd->add(world.time, name);
+      s.output_time += since(t0);
+    }
+    ++frame;
   };
 
   const auto start = Clock::now();
@@ -105,6 +128,10 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
   s.sim_time = world.time;
   s.wall_time = since(start);
   s.phase = stepper.total_phase_times();
+  if (surface) {
+    s.phase.surface = surface->stats().seconds;
+    s.surfaces = surface->stats().builds;
+  }
   if (files) {
     CsvWriter events(options_.out_dir + "/events.csv",
                      {"sequence", "time", "type", "x", "y", "z", "value", "total", "message"});
@@ -134,7 +161,9 @@ void SimulationRun::write_summary(const RunSummary& s) const {
       << "phase_time_s: {neighbors: " << s.phase.neighbors
       << ", explicit_terms: " << s.phase.explicit_terms << ", solids: " << s.phase.solids
       << ", ppe_assembly: " << s.phase.ppe_assembly << ", ppe_solve: " << s.phase.ppe_solve
-      << ", correction: " << s.phase.correction << ", output: " << s.output_time << "}\n"
+      << ", correction: " << s.phase.correction << ", output: " << s.output_time
+      << ", surface: " << s.phase.surface << "}\n"
+      << "surfaces_built: " << s.surfaces << "\n"
       << "rollbacks: " << s.rollbacks << "\n"
       << "particles_left_domain: " << s.particles_left << "\n"
       << "particles_released: " << s.particles_released << "\n"

@@ -24,6 +24,7 @@ PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
   ppe_assembly += o.ppe_assembly;
   ppe_solve += o.ppe_solve;
   correction += o.correction;
+  surface += o.surface;
   return *this;
 }
 

@@ -256,7 +256,7 @@ Simulated simulate_once(const std::string& scene_file, const std::vector<std::st
   out.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   out.columns = run.probe_columns();
   out.rows = run.probe_rows();
-  out.stepping_wall = out.summary.wall_time - out.summary.output_time;
+  out.stepping_wall = out.summary.wall_time - out.summary.output_time - out.summary.phase.surface;
   return out;
 }
 

@@ -1,8 +1,10 @@
 // mps_run: runs a scene offline, with no ROS, and writes ParaView frames, probes and a summary.
 //   mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... [--no-frames] [--quiet]
-//           [--stop-after EVENT[:S]]
+//           [--stop-after EVENT[:S]] [--surface]
 // --stop-after ends the run S seconds of simulated time (default 0) after the first event of type
 // EVENT (e.g. thread_broke), so that a sweep need not simulate a fixed, long duration.
+// --surface writes the display surfaces (frames/surface_NNNNN.vtp, surface.pvd) with every frame,
+// as the scene's output.surface: true does; their build time is the "surface" phase.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -23,14 +25,14 @@ void on_signal(int) {
 
 void usage() {
   std::cerr << "usage: mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... "
-               "[--no-frames] [--quiet] [--stop-after EVENT[:S]]\n";
+               "[--no-frames] [--quiet] [--stop-after EVENT[:S]] [--surface]\n";
 }
 
 struct Args {
   std::string scene, out = "out";
   double duration = -1.0;
   std::vector<std::string> overrides;
-  bool frames = true, quiet = false;
+  bool frames = true, quiet = false, surface = false;
   std::string stop_event;   // --stop-after: the event type
   double stop_delay = 0.0;  // and the simulated time to run on after it
 };
@@ -83,6 +85,8 @@ bool parse(int argc, char** argv, Args& a, std::string& error) {
       a.frames = false;
     } else if (s == "--quiet") {
       a.quiet = true;
+    } else if (s == "--surface") {
+      a.surface = true;
     } else if (s == "-h" || s == "--help") {
       usage();
       std::exit(0);
@@ -120,6 +124,7 @@ int main(int argc, char** argv) {
     options.duration = args.duration > 0 ? args.duration : scene.duration;
     options.out_dir = args.out;
     options.write_frames = args.frames;
+    options.surface = args.surface;
     options.stop = &g_stop;
     mps::SimulationRun run(scene, options);
     const auto t0 = std::chrono::steady_clock::now();
@@ -165,10 +170,15 @@ int main(int argc, char** argv) {
         double(n) * summary.steps / summary.wall_time);
     std::printf(
         "phases (s): neighbors %.2f, explicit %.2f, solids %.2f, ppe assembly %.2f, ppe solve "
-        "%.2f, correction %.2f, output %.2f; results in %s/\n",
+        "%.2f, correction %.2f, output %.2f, surface %.2f; results in %s/\n",
         summary.phase.neighbors, summary.phase.explicit_terms, summary.phase.solids,
         summary.phase.ppe_assembly, summary.phase.ppe_solve, summary.phase.correction,
-        summary.output_time, args.out.c_str());
+        summary.output_time, summary.phase.surface, args.out.c_str());
+    if (summary.surfaces > 0) {
+      std::printf("surfaces: %d built, %.1f ms each; a step takes %.1f ms on average\n",
+                  summary.surfaces, 1e3 * summary.phase.surface / summary.surfaces,
+                  summary.steps > 0 ? 1e3 * summary.phase.total() / double(summary.steps) : 0.0);
+    }
     if (!summary.failure.empty()) {
       std::cerr << "mps_run: " << summary.failure << "\n";
       return 1;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/io/particle_surface.hpp"
 #include "mps_sim/sim/probes.hpp"
 #include "mps_sim/sim/stepper.hpp"
 #include "mps_sim/sim/world.hpp"
@@ -14,7 +15,8 @@ namespace mps {
 struct OutputSettings {
   double frame_interval = 0.05;  // s of simulated time between VTU frames
   bool vtu = true;
-  int probe_every = 10;  // steps between probe rows
+  int probe_every = 10;     // steps between probe rows
+  SurfaceSettings surface;  // display surfaces (output.surface), written with the frames if enabled
 };
 
 struct Scene {

@@ -14,6 +14,9 @@ struct RunOptions {
   double duration = 1.0;
   std::string out_dir;       // empty: write no files
   bool write_frames = true;  // VTU frames (when out_dir is set and the scene asks for them)
+  // Display surfaces (surface_NNNNN.vtp + surface.pvd) with every frame even if the scene's
+  // output.surface does not ask for them (mps_run --surface). Written only with frames.
+  bool surface = false;
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (Ctrl-C) to end the run cleanly
 };
 
@@ -22,7 +25,8 @@ struct RunSummary {
   double sim_time = 0.0;
   double wall_time = 0.0;    // s
   double output_time = 0.0;  // s spent writing files
-  PhaseTimes phase;
+  PhaseTimes phase;          // phase.surface: s spent building the display surfaces
+  int surfaces = 0;          // display surfaces built (one per material and frame)
   int rollbacks = 0;
   std::size_t particles_left = 0;      // particles that left the domain (removed, with events)
   std::size_t particles_released = 0;  // released by an effect (the air of a burst bubble)

@@ -35,6 +35,10 @@ struct StepperSettings {
 struct PhaseTimes {
   double neighbors = 0, explicit_terms = 0, solids = 0, ppe_assembly = 0, ppe_solve = 0,
          correction = 0;
+  // Building display surfaces (ParticleSurface, OpenVDB), filled by SimulationRun per frame, not
+  // by the stepper: it is output, not stepping, so total() leaves it out (total() stays the time
+  // of the step's own phases, comparable with or without surfaces).
+  double surface = 0;
   double total() const {
     return neighbors + explicit_terms + solids + ppe_assembly + ppe_solve + correction;
   }
