@@ -169,4 +169,45 @@ void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud
   }
 }
 
+visualization_msgs::Marker to_marker(const mps::SurfaceMesh& mesh, const std_msgs::Header& header,
+                                     const std::string& ns, const std_msgs::ColorRGBA& colour) {
+  visualization_msgs::Marker m;
+  m.header = header;
+  m.ns = ns;
+  m.id = 0;
+  m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  m.action = mesh.empty() ? visualization_msgs::Marker::DELETE : visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;  // vertices are in the header's frame
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color = colour;
+  m.points.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    for (const int v : t) {
+      geometry_msgs::Point p;
+      p.x = mesh.vertices[v].x();
+      p.y = mesh.vertices[v].y();
+      p.z = mesh.vertices[v].z();
+      m.points.push_back(p);
+    }
+  }
+  return m;
+}
+
+std_msgs::ColorRGBA surface_colour(const mps::Material& material) {
+  std_msgs::ColorRGBA c;
+  switch (material.behaviour) {
+    case mps::Behaviour::Fluid:
+      c.r = 0.6f, c.g = 0.02f, c.b = 0.05f, c.a = 1.0f;
+      break;
+    case mps::Behaviour::ElasticSolid:
+      c.r = 0.95f, c.g = 0.65f, c.b = 0.6f, c.a = 0.4f;
+      break;
+    case mps::Behaviour::FixedWall:
+    case mps::Behaviour::KinematicTool:
+      c.r = c.g = c.b = 0.6f, c.a = 1.0f;
+      break;
+  }
+  return c;
+}
+
 }  // namespace mps_sim

@@ -1,7 +1,9 @@
 #include "mps_sim/ros/sim_node.hpp"
 
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/names.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <visualization_msgs/Marker.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -51,6 +53,11 @@ void SimNode::read_parameters() {
                              " (the scene YAML file) is not set");
   }
   pnh_.param("overrides", overrides_, {});
+  if (pnh_.hasParam("surface_materials") &&
+      !pnh_.getParam("surface_materials", surface_materials_)) {
+    throw std::runtime_error("parameter " + pnh_.resolveName("surface_materials") +
+                             " must be a list of material names, e.g. [blood, wall]");
+  }
   pnh_.param<std::string>("mode", mode_, "realtime");
   pnh_.param<std::string>("pose_source", pose_source_, "topic");
   pnh_.param<std::string>("world_frame", world_frame_, "world");
@@ -116,8 +123,49 @@ void SimNode::start_session() {
           });
     }
   }
+  start_surfaces();
   have_origin_ = false;
   events_published_ = 0;
+}
+
+void SimNode::start_surfaces() {
+  // One Marker topic per material: ~surface_materials, else the scene's output.surface.materials
+  // (by default its fluids). Built only while someone subscribes (publish_surfaces).
+  const auto& scene = session_->scene();
+  const auto& world = session_->world();
+  const std::vector<std::string>& names =
+      surface_materials_.empty() ? scene.output.surface.materials : surface_materials_;
+  const std::string source = surface_materials_.empty()
+                                 ? scene_file_ + ": output.surface.materials"
+                                 : "parameter " + pnh_.resolveName("surface_materials");
+  surface_ = std::make_unique<mps::ParticleSurface>(scene.output.surface, world.spacing);
+  const std::vector<SurfaceIo> previous = std::move(surfaces_);  // kept advertised until here
+  surfaces_.clear();
+  for (const auto& name : names) {
+    SurfaceIo io;
+    io.material = name;
+    io.index = world.material_index(name);
+    if (io.index < 0) {
+      std::string known;
+      for (const auto& m : world.materials) known += (known.empty() ? "" : ", ") + m.name;
+      throw std::runtime_error(source + ": unknown material '" + name + "' (materials: " + known +
+                               ")");
+    }
+    std::string why;
+    if (!ros::names::validate("surface/" + name, why)) {
+      throw std::runtime_error(source + ": material '" + name + "' cannot name a topic surface/" +
+                               name + ": " + why);
+    }
+    io.colour = surface_colour(world.materials[static_cast<std::size_t>(io.index)]);
+    io.pub = nh_.advertise<visualization_msgs::Marker>("surface/" + name, 1);
+    surfaces_.push_back(std::move(io));
+  }
+  if (!surfaces_.empty() && world.dimension() == 2) {
+    ROS_INFO_STREAM(
+        "mps_sim: a 2D scene: its surfaces (surface/...) are its regions extruded "
+        "into closed slabs one spacing ("
+        << world.spacing << " m) thick around z = 0");
+  }
 }
 
 double SimNode::sim_time_of(const ros::Time& stamp) {
@@ -294,6 +342,19 @@ void SimNode::publish_clouds() {
     fill_cloud(world, kind, cloud);
     pub->publish(cloud);
   }
+  publish_surfaces();
+}
+
+void SimNode::publish_surfaces() {
+  const auto& world = session_->world();
+  std_msgs::Header header;
+  header.stamp = origin_ + ros::Duration(world.time);
+  header.frame_id = world_frame_;
+  for (const auto& io : surfaces_) {
+    if (io.pub.getNumSubscribers() == 0) continue;  // nobody listens: build nothing
+    const mps::SurfaceMesh mesh = surface_->build(world, io.index);
+    io.pub.publish(to_marker(mesh, header, io.material, io.colour));
+  }
 }
 
 namespace {
@@ -404,6 +465,20 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("lag (s)", lag_);
   stat.add("rollbacks", total_rollbacks_);
   stat.add("particles", world.particles.size());
+  // Where the wall time goes: the stepper's phases (since the scene was loaded) and the display
+  // surfaces (output, built only for subscribers; not part of a step).
+  const mps::PhaseTimes& phase = session_->stepper().total_phase_times();
+  stat.add("phase neighbors (s)", phase.neighbors);
+  stat.add("phase explicit terms (s)", phase.explicit_terms);
+  stat.add("phase solids (s)", phase.solids);
+  stat.add("phase ppe assembly (s)", phase.ppe_assembly);
+  stat.add("phase ppe solve (s)", phase.ppe_solve);
+  stat.add("phase correction (s)", phase.correction);
+  const mps::SurfaceStats& surface = surface_->stats();
+  stat.add("phase surface (s)", surface.seconds);
+  stat.add("surfaces built", surface.builds);
+  stat.add("surface last (ms)", 1e3 * surface.last_seconds);
+  stat.add("surface last triangles", surface.triangles);
 }
 
 bool SimNode::on_reset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -2,7 +2,7 @@
 //
 //   mps_bench [--quick] [--scene FILE]... [--sizes L0,L0,...] [--steps N | --seconds S]
 //             [--warmup N] [--set key=value]... [--csv FILE] [--scenes-dir DIR] [--threads N]
-//             [--no-fork]
+//             [--no-fork] [--surface]
 //
 // For each scene and particle spacing l0 it loads the scene (time_step.dt scaled with l0, so the
 // Courant number stays that of the scene file), takes a few untimed warm-up steps, then times N
@@ -11,6 +11,9 @@
 // solve, correction, output) in % and in microseconds per particle-step, and the memory per
 // particle.
 //
+// Display surfaces (ParticleSurface, OpenVDB) are output, built per frame: they are timed only when
+// the scene's output.surface asks for them or --surface is given, as their own phase "surface".
+//
 // Definitions (also printed under the table):
 //   * stepping time is measured around Stepper::step(); the phase times are the stepper's own
 //     timers (Stepper::total_phase_times, differences over the timed steps); "other" is the
@@ -18,7 +21,11 @@
 //   * output is what mps_run would spend per step: one VTU frame written with mps::write_vtu
 //     (best of 3, to a temporary directory) times dt / output.frame_interval, plus one sampling
 //     of every probe divided by output.probe_every.
-//   * wall = stepping + output; steps/s, particle-steps/s and the real-time factor (simulated s
+//   * surface (when asked for): one build of every output.surface material's surface (best of 3)
+//     times dt / output.frame_interval, as mps_run builds them with each frame; also printed as
+//     ms per frame and as a ratio to the mean step.
+//   * wall = stepping + output + surface; steps/s, particle-steps/s and the real-time factor
+//   (simulated s
 //     per wall s) are computed from it. "particles" counts fluid, wall and dummy particles.
 //   * memory: VmRSS / VmHWM of /proc/self/status. Each case runs in its own forked process. The
 //     scene is first loaded once at its own spacing (to read l0 and dt, and to pay one-time
@@ -57,6 +64,7 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/io/particle_surface.hpp"
 #include "mps_sim/io/vtu_writer.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/stepper.hpp"
@@ -87,7 +95,8 @@ struct Options {
   std::vector<std::string> overrides;
   std::string csv, scenes_dir;
   bool fork = true;
-  int threads = 0;  // 0: the OpenMP default (OMP_NUM_THREADS or all cores)
+  bool surface = false;  // time the display surfaces even if the scene does not ask
+  int threads = 0;       // 0: the OpenMP default (OMP_NUM_THREADS or all cores)
 };
 
 void usage() {
@@ -95,11 +104,12 @@ void usage() {
       << "usage: mps_bench [--quick] [--scene FILE]... [--sizes L0,L0,...] [--steps N | --seconds "
          "S]\n"
          "                 [--warmup N] [--set key=value]... [--csv FILE] [--scenes-dir DIR] "
-         "[--threads N] [--no-fork]\n"
+         "[--threads N] [--no-fork] [--surface]\n"
          "  default: dam_break_2d (l0 0.025, 0.0125, 0.00625) and hydrostatic_3d (l0 0.05,\n"
          "  0.0375, 0.025), ~10 s timed per case; --quick: two smaller sizes each, ~3 s per case.\n"
          "  --sizes applies to every scene; --steps fixes the timed step count instead of "
-         "--seconds.\n";
+         "--seconds.\n"
+         "  --surface: also time the display surfaces (as the scene's output.surface: true).\n";
 }
 
 std::vector<double> parse_list(const std::string& s) {
@@ -158,6 +168,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         if (o.threads < 0) throw std::invalid_argument("--threads must be >= 0");
       } else if (s == "--no-fork") {
         o.fork = false;
+      } else if (s == "--surface") {
+        o.surface = true;
       } else if (s == "-h" || s == "--help") {
         usage();
         std::exit(0);
@@ -209,9 +221,13 @@ struct CaseResult {
   double step_wall = 0;  // s in Stepper::step over the timed steps
   double neighbors = 0, explicit_terms = 0, solids = 0, ppe_assembly = 0, ppe_solve = 0,
          correction = 0;
-  double output = 0;      // amortised output time over the timed steps (s)
-  double frame_time = 0;  // one VTU frame (s)
-  double probe_time = 0;  // one probe sampling (s)
+  double output = 0;        // amortised output time over the timed steps (s)
+  double frame_time = 0;    // one VTU frame (s)
+  double probe_time = 0;    // one probe sampling (s)
+  double surface = 0;       // amortised display-surface time over the timed steps (s)
+  double surface_time = 0;  // the surfaces of one frame (s), 0 if not asked for
+  long surface_triangles = 0;
+  int surface_materials = 0;
   int max_iterations = 0;
   int rollbacks = 0;
   double rss_before = 0, rss_loaded = 0, hwm_end = 0, estimated_bytes = 0;
@@ -314,6 +330,24 @@ CaseResult run_case(const CaseSpec& spec, const Options& o, double target_second
     }
     const double frames = r.sim_time / scene.output.frame_interval;
     r.output = frames * r.frame_time + double(steps) / scene.output.probe_every * r.probe_time;
+    // Display surfaces: only when asked for (nothing is built otherwise).
+    if (o.surface || scene.output.surface.enabled) {
+      mps::ParticleSurface surface(scene.output.surface, world.spacing);
+      r.surface_time = 1e30;
+      for (int k = 0; k < 3; ++k) {
+        double t = 0.0;
+        long triangles = 0;
+        for (const auto& name : scene.output.surface.materials) {
+          const auto mesh = surface.build(world, world.material_index(name));
+          t += surface.stats().last_seconds;
+          triangles += static_cast<long>(mesh.triangles.size());
+        }
+        r.surface_time = std::min(r.surface_time, t);
+        r.surface_triangles = triangles;
+      }
+      r.surface_materials = static_cast<int>(scene.output.surface.materials.size());
+      r.surface = frames * r.surface_time;
+    }
     r.hwm_end = proc_status_bytes("VmHWM");
     r.ok = true;
   } catch (const std::exception& e) {
@@ -377,26 +411,29 @@ CaseResult run_isolated(const CaseSpec& spec, const Options& o, double target,
 // ---- table
 // ------------------------------------------------------------------------------------------
 
+constexpr int kParts = 9;
 struct Derived {
   double wall, steps_per_s, psteps_per_s, rtf, other;
-  double pct[8];  // neighbors, explicit, solids, assembly, solve, correction, output, other
-  double us[8];   // microseconds per particle-step, same order
+  double pct[kParts];  // neighbors, explicit, solids, assembly, solve, correction, output,
+                       // surface, other
+  double us[kParts];   // microseconds per particle-step, same order
   double us_total;
   double bpp_load, bpp_peak, bpp_est, peak_mb;
 };
 
 Derived derive(const CaseResult& r) {
   Derived d{};
-  d.wall = r.step_wall + r.output;
+  d.wall = r.step_wall + r.output + r.surface;
   d.steps_per_s = r.steps / d.wall;
   d.psteps_per_s = double(r.particles) * r.steps / d.wall;
   d.rtf = r.sim_time / d.wall;
   d.other = std::max(0.0, r.step_wall - (r.neighbors + r.explicit_terms + r.solids +
                                          r.ppe_assembly + r.ppe_solve + r.correction));
-  const double parts[8] = {r.neighbors, r.explicit_terms, r.solids, r.ppe_assembly,
-                           r.ppe_solve, r.correction,     r.output, d.other};
+  const double parts[kParts] = {r.neighbors,    r.explicit_terms, r.solids,
+                                r.ppe_assembly, r.ppe_solve,      r.correction,
+                                r.output,       r.surface,        d.other};
   const double ps = double(r.particles) * r.steps;
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < kParts; ++k) {
     d.pct[k] = 100.0 * parts[k] / d.wall;
     d.us[k] = 1e6 * parts[k] / ps;
   }
@@ -423,8 +460,8 @@ void print_tables(const std::vector<CaseResult>& results) {
                 d.psteps_per_s, d.rtf, r.max_iterations, d.peak_mb, d.bpp_load, d.bpp_peak,
                 d.bpp_est);
   }
-  static const char* names[8] = {"nbr",     "expl", "solids", "ppe_asm",
-                                 "ppe_sol", "corr", "output", "other"};
+  static const char* names[kParts] = {"nbr",  "expl",   "solids",  "ppe_asm", "ppe_sol",
+                                      "corr", "output", "surface", "other"};
   std::printf("\nphase split: %% of wall | microseconds per particle-step\n");
   std::printf("%-15s %8s ", "scene", "l0");
   for (const char* n : names) std::printf("%7s%% ", n);
@@ -440,9 +477,21 @@ void print_tables(const std::vector<CaseResult>& results) {
     for (double u : d.us) std::printf(" %7.3f", u);
     std::printf(" %7.3f\n", d.us_total);
   }
+  for (const auto& r : results) {
+    if (!r.ok || r.surface_materials == 0) continue;
+    const double step = r.step_wall / double(r.steps);
+    std::printf(
+        "surface %-15s %8.5g: %.1f ms per frame (%d material(s), %ld triangles) = %.2f "
+        "steps of %.1f ms\n",
+        r.scene, r.spacing, 1e3 * r.surface_time, r.surface_materials, r.surface_triangles,
+        r.surface_time / step, 1e3 * step);
+  }
   std::printf(
-      "\nwall = stepping + output; output = one VTU frame (best of 3) x dt/frame_interval + one\n"
-      "probe sampling / probe_every; other = step time outside the stepper's phase timers.\n"
+      "\nwall = stepping + output + surface; output = one VTU frame (best of 3) x "
+      "dt/frame_interval\n"
+      "+ one probe sampling / probe_every; surface (only when asked for) = the display surfaces "
+      "of\n"
+      "one frame (best of 3) x dt/frame_interval; other = step time outside the phase timers.\n"
       "RTF = simulated s / wall s. B/p = bytes per particle: RSS growth on loading, HWM growth\n"
       "over the case (own process), and mps::estimated_bytes (the loader's memory guard).\n");
 }
@@ -453,16 +502,16 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
   out << "scene,dimension,spacing,dt,particles,fluid,steps,threads,sim_time_s,wall_s,steps_per_s,"
          "particle_steps_per_s,real_time_factor,max_solver_iterations,rollbacks,"
          "pct_neighbors,pct_explicit,pct_solids,pct_ppe_assembly,pct_ppe_solve,pct_correction,pct_"
-         "output,"
+         "output,pct_surface,"
          "pct_other,us_neighbors,us_explicit,us_solids,us_ppe_assembly,us_ppe_solve,us_correction,"
-         "us_output,us_other,us_total,vtu_frame_s,peak_rss_mib,bytes_per_particle_load,"
-         "bytes_per_particle_peak,bytes_per_particle_estimate,status\n";
+         "us_output,us_surface,us_other,us_total,vtu_frame_s,surface_frame_s,peak_rss_mib,"
+         "bytes_per_particle_load,bytes_per_particle_peak,bytes_per_particle_estimate,status\n";
   for (const auto& r : results) {
     if (!r.ok) {
       std::string e = r.error;
       std::replace(e.begin(), e.end(), '"', '\'');
       out << (r.scene[0] ? r.scene : "?") << "," << r.dimension << "," << r.spacing
-          << std::string(35, ',') << "\"failed: " << e << "\"\n";
+          << std::string(38, ',') << "\"failed: " << e << "\"\n";
       continue;
     }
     const Derived d = derive(r);
@@ -472,8 +521,8 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
         << "," << r.rollbacks;
     for (double p : d.pct) out << "," << p;
     for (double u : d.us) out << "," << u;
-    out << "," << d.us_total << "," << r.frame_time << "," << d.peak_mb << "," << d.bpp_load << ","
-        << d.bpp_peak << "," << d.bpp_est << ",ok\n";
+    out << "," << d.us_total << "," << r.frame_time << "," << r.surface_time << "," << d.peak_mb
+        << "," << d.bpp_load << "," << d.bpp_peak << "," << d.bpp_est << ",ok\n";
   }
 }
 

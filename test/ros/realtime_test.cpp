@@ -1,9 +1,13 @@
 // rostest (test/ros/realtime.test): the clouds mps_sim_node publishes in realtime mode, checked
-// against its status (layout, counts, frame, finite values).
+// against its status (layout, counts, frame, finite values), and the display surface of the water
+// (surface/water, a TRIANGLE_LIST marker built because this test subscribes) with its cost in the
+// node's diagnostics.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <visualization_msgs/Marker.h>
 
 #include <cmath>
 #include <functional>
@@ -97,6 +101,46 @@ TEST(Realtime, CloudLayoutMatchesStatus) {
     EXPECT_EQ(it[4], 0.0f) << "tool index of the only tool";
     EXPECT_NEAR(it[0], 0.15f, 0.021f) << "the probe holds its scene pose (x = 0.15)";
   }
+}
+
+TEST(Realtime, SurfaceMarkerReachesASubscriber) {
+  ros::NodeHandle nh;
+  Latest<visualization_msgs::Marker> surface(nh, "surface/water");
+  Latest<diagnostic_msgs::DiagnosticArray> diagnostics(nh, "/diagnostics");
+  const auto surface_cost = [&]() -> std::string {  // "phase surface (s)" once one was built
+    if (!diagnostics.msg) return "";
+    for (const auto& st : diagnostics.msg->status) {
+      std::string seconds, built;
+      for (const auto& kv : st.values) {
+        if (kv.key == "phase surface (s)") seconds = kv.value;
+        if (kv.key == "surfaces built") built = kv.value;
+      }
+      if (!built.empty() && built != "0") return seconds;
+    }
+    return "";
+  };
+  ASSERT_TRUE(spin_until(
+      [&] { return surface.msg && !surface.msg->points.empty() && !surface_cost().empty(); }, 40.0))
+      << "marker " << bool(surface.msg) << ", diagnostics " << bool(diagnostics.msg);
+  const auto& m = *surface.msg;
+  EXPECT_EQ(m.header.frame_id, "world");
+  EXPECT_EQ(m.ns, "water");
+  EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_EQ(m.action, visualization_msgs::Marker::ADD);
+  EXPECT_EQ(m.points.size() % 3, 0u);
+  EXPECT_GT(m.points.size(), 300u);
+  EXPECT_EQ(m.pose.orientation.w, 1.0);
+  EXPECT_EQ(m.scale.x, 1.0);
+  EXPECT_GT(m.color.a, 0.0f);
+  // The water's surface: in the tank (x in [0, 0.3]) and, the scene being 2D, a slab one spacing
+  // (0.01 m) thick around z = 0.
+  for (const auto& p : m.points) {
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    EXPECT_GT(p.x, -0.01);
+    EXPECT_LT(p.x, 0.31);
+    EXPECT_LE(std::abs(p.z), 0.006);
+  }
+  EXPECT_GT(std::stod(surface_cost()), 0.0) << "the surface phase in the diagnostics";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// src/ros/conversions.cpp without a roscore: pose checks and normalisation, the wrench message, and
-// the layout, counts and values of the three point clouds on the tool_press_2d scene.
+// src/ros/conversions.cpp without a roscore: pose checks and normalisation, the wrench message,
+// the layout, counts and values of the three point clouds on the tool_press_2d scene, and the
+// display-surface marker (TRIANGLE_LIST) from a surface mesh.
 #include <gtest/gtest.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
@@ -294,6 +295,84 @@ TEST(ElasticCloud, CarriesTheDamageField) {
     ++it;
   }
   EXPECT_GT(damaged, 10);
+}
+
+// ---- display surface ---------------------------------------------------------------------------
+
+TEST(SurfaceMarker, ThreePointsPerTriangleInOrderColourFrameScaleOnePoseIdentity) {
+  mps::SurfaceMesh mesh;  // a tetrahedron, outward winding
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  ASSERT_GT(mesh.enclosed_volume(), 0.0);
+  std_msgs::Header header;
+  header.frame_id = "world";
+  header.stamp = ros::Time(12.5);
+  std_msgs::ColorRGBA colour;
+  colour.r = 0.25f, colour.g = 0.5f, colour.b = 0.75f, colour.a = 0.8f;
+  const auto m = to_marker(mesh, header, "blood", colour);
+  EXPECT_EQ(m.header.frame_id, "world");
+  EXPECT_EQ(m.header.stamp, ros::Time(12.5));
+  EXPECT_EQ(m.ns, "blood");
+  EXPECT_EQ(m.id, 0);
+  EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_EQ(m.action, visualization_msgs::Marker::ADD);
+  ASSERT_EQ(m.points.size(), 3 * mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = m.points[3 * t + k];
+      const auto& v = mesh.vertices[mesh.triangles[t][k]];
+      EXPECT_EQ(p.x, v.x());
+      EXPECT_EQ(p.y, v.y());
+      EXPECT_EQ(p.z, v.z());
+    }
+  }
+  EXPECT_TRUE(m.colors.empty()) << "one colour for the whole surface";
+  EXPECT_FLOAT_EQ(m.color.r, 0.25f);
+  EXPECT_FLOAT_EQ(m.color.g, 0.5f);
+  EXPECT_FLOAT_EQ(m.color.b, 0.75f);
+  EXPECT_FLOAT_EQ(m.color.a, 0.8f);
+  EXPECT_EQ(m.scale.x, 1.0);
+  EXPECT_EQ(m.scale.y, 1.0);
+  EXPECT_EQ(m.scale.z, 1.0);
+  EXPECT_EQ(m.pose.position.x, 0.0);
+  EXPECT_EQ(m.pose.position.y, 0.0);
+  EXPECT_EQ(m.pose.position.z, 0.0);
+  EXPECT_EQ(m.pose.orientation.x, 0.0);
+  EXPECT_EQ(m.pose.orientation.y, 0.0);
+  EXPECT_EQ(m.pose.orientation.z, 0.0);
+  EXPECT_EQ(m.pose.orientation.w, 1.0);
+}
+
+TEST(SurfaceMarker, EmptyMeshDeletesTheMarker) {
+  std_msgs::Header header;
+  header.frame_id = "world";
+  const auto m = to_marker(mps::SurfaceMesh{}, header, "blood", std_msgs::ColorRGBA{});
+  EXPECT_EQ(m.action, visualization_msgs::Marker::DELETE);
+  EXPECT_TRUE(m.points.empty());
+  EXPECT_EQ(m.ns, "blood");
+}
+
+TEST(SurfaceMarker, SurfaceOfTheScenesFluid) {
+  // The surface of tool_press_2d's water (a 2D scene: a slab l0 thick) as a marker.
+  mps::Scene scene = mps::load_scene(MPS_SOURCE_DIR "/config/scenes/tool_press_2d.yaml",
+                                     mps::EffectRegistry::builtin());
+  const auto& w = *scene.world;
+  ASSERT_EQ(scene.output.surface.materials, std::vector<std::string>{"water"});
+  mps::ParticleSurface surface(scene.output.surface, w.spacing);
+  const mps::Index water = w.material_index("water");
+  const auto mesh = surface.build(w, water);
+  ASSERT_FALSE(mesh.empty());
+  std_msgs::Header header;
+  header.frame_id = "world";
+  const auto m = to_marker(mesh, header, "water",
+                           surface_colour(w.materials[static_cast<std::size_t>(water)]));
+  EXPECT_EQ(m.points.size(), 3 * mesh.triangles.size());
+  EXPECT_EQ(m.color.a, 1.0f);
+  EXPECT_GT(m.color.r, m.color.b) << "fluids are shown red";
+  for (const auto& p : m.points) {
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    EXPECT_LE(std::abs(p.z), 0.6 * w.spacing);
+  }
 }
 
 }  // namespace

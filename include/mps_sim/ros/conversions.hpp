@@ -3,9 +3,14 @@
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Wrench.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/ColorRGBA.h>
+#include <std_msgs/Header.h>
+#include <visualization_msgs/Marker.h>
 
 #include <string>
 
+#include "mps_sim/io/particle_surface.hpp"
+#include "mps_sim/sim/material.hpp"
 #include "mps_sim/sim/pose.hpp"
 #include "mps_sim/sim/tool_set.hpp"
 #include "mps_sim/sim/world.hpp"
@@ -23,5 +28,14 @@ enum class CloudKind { Fluid, Solid, Tools, Elastic };
 
 // Fills a PointCloud2 (x, y, z float32 + per-kind fields, see README) with the particles of kind.
 void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud2& cloud);
+
+// A display surface as a TRIANGLE_LIST marker (ns, id 0, ADD) in header's frame: three points per
+// triangle, in its (outward, counter-clockwise) order, one colour, identity pose, scale 1. An
+// empty mesh gives a DELETE marker, so RViz drops the last surface instead of showing a stale one.
+visualization_msgs::Marker to_marker(const mps::SurfaceMesh& mesh, const std_msgs::Header& header,
+                                     const std::string& ns, const std_msgs::ColorRGBA& colour);
+// The colour a material's surface is shown in: fluids dark red (blood), elastic solids
+// translucent pink (the vessel wall, so the blood shows through), walls and tools grey.
+std_msgs::ColorRGBA surface_colour(const mps::Material& material);
 
 }  // namespace mps_sim

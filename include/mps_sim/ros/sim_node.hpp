@@ -1,10 +1,12 @@
 #pragma once
-// The ROS wrapper around the engine: tool poses in (PoseStamped topics or tf), clouds, wrenches,
+// The ROS wrapper around the engine: tool poses in (PoseStamped topics or tf), clouds, display
+// surfaces (visualization_msgs/Marker on surface/<material>, built only for subscribers), wrenches,
 // bleeding events, status and diagnostics out; services ~reset, ~pause and ~cut (the vessel wall,
 // applied before the next step). One class for the node and the nodelet.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
+#include <std_msgs/ColorRGBA.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "mps_sim/Cut.h"
+#include "mps_sim/io/particle_surface.hpp"
 #include "mps_sim/sim/session.hpp"
 
 namespace mps_sim {
@@ -32,9 +35,16 @@ class SimNode {
     double last_stamp = -1e300;  // sim time of the newest accepted pose
     bool has_pose = false;
   };
+  struct SurfaceIo {
+    std::string material;
+    mps::Index index = -1;  // into World::materials
+    std_msgs::ColorRGBA colour;
+    ros::Publisher pub;  // surface/<material>
+  };
 
   void read_parameters();
   void start_session();
+  void start_surfaces();
   void on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg);
   void accept_pose(int tool, const ros::Time& stamp, const geometry_msgs::Pose& pose);
   void on_step_timer(const ros::WallTimerEvent& event);
@@ -45,6 +55,7 @@ class SimNode {
   void publish_step_outputs();
   void publish_wrenches();
   void publish_clouds();
+  void publish_surfaces();
   void publish_events();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   bool on_reset(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -57,6 +68,7 @@ class SimNode {
   // parameters
   std::string scene_file_, mode_, pose_source_, world_frame_, robot_description_param_;
   std::vector<std::string> overrides_;
+  std::vector<std::string> surface_materials_;  // ~surface_materials (empty: the scene's)
   double rate_ = 100.0, cloud_rate_ = 20.0, status_rate_ = 10.0;
   int max_substeps_ = 200;
   double delay_ = 0.1;         // s the realtime simulation runs behind ROS time
@@ -64,6 +76,8 @@ class SimNode {
 
   std::unique_ptr<mps::Session> session_;
   std::vector<ToolIo> tools_;
+  std::vector<SurfaceIo> surfaces_;
+  std::unique_ptr<mps::ParticleSurface> surface_;  // built with the session, used on subscription
   ros::Publisher fluid_cloud_pub_, solid_cloud_pub_, elastic_cloud_pub_, tool_cloud_pub_,
       status_pub_, bleeding_pub_, event_pub_;
   ros::ServiceServer reset_srv_, pause_srv_, cut_srv_;
