@@ -26,12 +26,20 @@ bool ParamReader::has(const std::string& key) const {
   return static_cast<bool>(node_[key]);
 }
 
+bool ParamReader::overridden(const std::string& dotted) const {
+  if (!overridden_) return false;
+  // The key itself, or a key inside a mapping or list given whole (--set 'output.surface={...}').
+  return std::any_of(overridden_->begin(), overridden_->end(), [&](const std::string& o) {
+    return dotted == o || dotted.rfind(o + ".", 0) == 0 || dotted.rfind(o + "[", 0) == 0;
+  });
+}
+
 std::string ParamReader::where(const std::string& key) const {
   int ln = line();
   if (has(key)) ln = node_[key].Mark().line + 1;
   const std::string dotted = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
   // A value given with --set has no line in the file: say where it came from instead.
-  if (overridden_ && overridden_->count(dotted)) return file_ + " (--set): " + dotted;
+  if (overridden(dotted)) return file_ + " (--set): " + dotted;
   return file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) + ": " + dotted;
 }
 
@@ -58,9 +66,11 @@ void ParamReader::expect_keys(std::initializer_list<const char*> allowed) const 
       std::ostringstream list;
       for (const char* a : allowed) list << (list.tellp() > 0 ? ", " : "") << a;
       const int ln = kv.first.Mark().line + 1;
-      throw SceneError(file_ + (ln > 0 ? ":" + std::to_string(ln) : std::string(" (--set)")) +
-                       ": " + (path_.empty() ? key : path_ + "." + key) +
-                       ": unknown key (expected one of: " + list.str() + ")");
+      const std::string dotted = path_.empty() ? key : path_ + "." + key;
+      throw SceneError(
+          file_ +
+          (ln > 0 && !overridden(dotted) ? ":" + std::to_string(ln) : std::string(" (--set)")) +
+          ": " + dotted + ": unknown key (expected one of: " + list.str() + ")");
     }
   }
 }

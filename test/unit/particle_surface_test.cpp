@@ -322,19 +322,24 @@ TEST(ParticleSurface, SceneKeysAndDefaults) {
     }
     return "no error";
   };
-  EXPECT_NE(error("output.surface={materials: [blod]}")
-                .find("output.surface.materials: unknown "
-                      "material 'blod'"),
-            std::string::npos)
-      << error("output.surface={materials: [blod]}");
-  EXPECT_NE(error("output.surface={radius: 0.5}").find("output.surface.radius: must be >= 1.5"),
-            std::string::npos);
-  EXPECT_NE(error("output.surface={smoth: 2}").find("output.surface.smoth: unknown key"),
-            std::string::npos);
-  EXPECT_NE(error("output.surface={offset: 2.0}").find("output.surface.offset:"),
-            std::string::npos);
-  EXPECT_NE(error("output.surface=maybe").find("output.surface: expected true or false"),
-            std::string::npos);
+  // Errors name the key (and, for a value given with --set, say so instead of a line).
+  EXPECT_EQ(error("output.surface={materials: [blod]}"),
+            "t.yaml (--set): output.surface.materials: unknown material 'blod' (materials: water, "
+            "tank)");
+  EXPECT_EQ(error("output.surface={radius: 0.5}")
+                .rfind("t.yaml (--set): output.surface.radius: must be >= 1.5 voxel sizes", 0),
+            0u);
+  EXPECT_EQ(error("output.surface={smoth: 2}")
+                .rfind("t.yaml (--set): output.surface.smoth: unknown key", 0),
+            0u);
+  EXPECT_EQ(
+      error("output.surface={offset: 2.0}").rfind("t.yaml (--set): output.surface.offset:", 0), 0u);
+  EXPECT_EQ(error("output.surface=maybe")
+                .rfind("t.yaml (--set): output.surface: expected true or false", 0),
+            0u);
+  EXPECT_EQ(
+      error("output.surface={materials: []}").rfind("t.yaml (--set): output.surface.materials:", 0),
+      0u);
 }
 
 }  // namespace

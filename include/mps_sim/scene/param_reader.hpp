@@ -55,6 +55,7 @@ class ParamReader {
 
  private:
   YAML::Node at(const std::string& key) const;
+  bool overridden(const std::string& dotted) const;  // set by --set (itself or a mapping above)
   YAML::Node node_;
   std::string file_;
   std::string path_;
