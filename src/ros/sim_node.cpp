@@ -163,7 +163,7 @@ void SimNode::start_surfaces() {
   if (!surfaces_.empty() && world.dimension() == 2) {
     ROS_INFO_STREAM(
         "mps_sim: a 2D scene: its surfaces (surface/...) are its regions extruded "
-        "into closed slabs one spacing ("
+        "into closed slabs about one spacing ("
         << world.spacing << " m) thick around z = 0");
   }
 }

@@ -33,8 +33,9 @@
 //     N l0^3, within 1.5 % (the staircase of the ball's outer layer adds up to 0.08 l0).
 //   * adaptivity 0: one quad per voxel edge crossing, a watertight mesh; up to 1, volumeToMesh
 //     merges flat regions into fewer, larger polygons.
-// 2D scenes (particles at z = 0) give a closed slab l0 thick: the 2D region extruded over the
-// depth l0 each 2D particle stands for, so the enclosed volume is N l0^3 there too.
+// 2D scenes (particles at z = 0) give a closed slab about l0 thick: the 2D region extruded over
+// the depth l0 each 2D particle stands for; its rounded rims leave it a little under N l0^3
+// (0.89 of it for a disc of radius 10 l0, 0.94 at 20 l0).
 #include <array>
 #include <string>
 #include <vector>
