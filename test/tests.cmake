@@ -67,6 +67,7 @@ if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifti
   target_include_directories(unit_patient_geometry PRIVATE ${NIFTI_INCLUDE_DIR})
   target_link_libraries(unit_patient_geometry ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})
 endif()
+mps_add_test(unit_particle_surface unit test/unit/particle_surface_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)

@@ -49,4 +49,17 @@ std::size_t SurfaceMesh::open_edges() const {
   return open;
 }
 
+double SurfaceMesh::enclosed_volume() const {
+  double v = 0.0;
+  const auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    v += vertices[a].dot(vertices[b].cross(vertices[c]));
+  };
+  for (const auto& t : triangles) tri(t[0], t[1], t[2]);
+  for (const auto& q : quads) {
+    tri(q[0], q[1], q[2]);
+    tri(q[0], q[2], q[3]);
+  }
+  return v / 6.0;
+}
+
 }  // namespace mps

@@ -22,6 +22,9 @@ struct SurfaceMesh {
   double area() const;
   // The number of edges not shared by exactly two faces (0 for a closed surface).
   std::size_t open_edges() const;
+  // Volume enclosed by the (closed) surface, by the divergence theorem: the sum over the faces of
+  // a . (b x c) / 6. Positive for outward winding (counter-clockwise seen from outside).
+  double enclosed_volume() const;
 };
 
 }  // namespace mps
