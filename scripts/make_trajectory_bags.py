@@ -36,6 +36,16 @@ Trajectories 1 and 2 move one tool up and down at fixed x and z, identity orient
    spinnability_grips_topic.bag: PoseStamped on /tools/grip_left/pose and /tools/grip_right/pose.
    spinnability_grips_tf.bag:    /tf with both children in one message per sample.
 
+4. The two tools of config/scenes/aorta.yaml (tools `arch_pusher`, `side_pusher`, frames
+   `arch_pusher_link`, `side_pusher_link`): the arch pusher at x = 0 comes down 6 mm on the top of
+   the arch, the side pusher at y = -25 mm presses the descending part 5 mm from the right:
+
+    0.0-0.15 s  push     arch pusher y 0.0225 -> 0.0165, side pusher x 0.0225 -> 0.0175
+    0.15-0.3 s  hold
+
+   aorta_tools_topic.bag: PoseStamped on /tools/arch_pusher/pose and /tools/side_pusher/pose.
+   aorta_tools_tf.bag:    /tf with both children in one message per sample.
+
 Stamps and bag times start at T0 = 100 s (a fixed, non-zero time: re-running the script gives the
 same bytes). No /clock is recorded: `rosbag play --clock` publishes it from the bag times.
 Needs Debian's python3-rosbag, python3-geometry-msgs and python3-tf2-msgs.
@@ -53,113 +63,99 @@ T0 = 100.0          # s, stamp of the first sample
 RATE = 50.0         # Hz
 WORLD = "world"
 
+# The two tools of config/scenes/aorta.yaml (keep the scene's trajectories the same): the arch
+# pusher comes down on the top of the arch at x = 0, the side pusher presses the descending part
+# from the right at y = -25 mm. Key points (t s, y or x m).
+AORTA_ARCH_KEYS = [(0.0, 0.0225), (0.15, 0.0165), (0.3, 0.0165)]
+AORTA_SIDE_Y = -0.025
+AORTA_SIDE_KEYS = [(0.0, 0.0225), (0.15, 0.0175), (0.3, 0.0175)]
+
 
 class Trajectory:
-    def __init__(self, tool, frame, x, z, keys):
-        self.tool, self.frame, self.x, self.z, self.keys = tool, frame, x, z, keys
+    """One tool's pose, linear between key points (t, (x, y, z)), at a fixed orientation
+    (quaternion x, y, z, w)."""
 
-    def y_at(self, t):
-        for (t0, y0), (t1, y1) in zip(self.keys, self.keys[1:]):
+    def __init__(self, tool, frame, keys, quaternion=(0.0, 0.0, 0.0, 1.0)):
+        self.tool, self.frame, self.keys, self.q = tool, frame, keys, quaternion
+
+    def position_at(self, t):
+        for (t0, p0), (t1, p1) in zip(self.keys, self.keys[1:]):
             if t <= t1 + 1e-12:
                 s = 0.0 if t1 == t0 else max(0.0, min(1.0, (t - t0) / (t1 - t0)))
-                return y0 + s * (y1 - y0)
+                return tuple(round(a + s * (b - a), 9) for a, b in zip(p0, p1))
         return self.keys[-1][1]
 
-    def samples(self):
-        n = int(round(self.keys[-1][0] * RATE))
-        for k in range(n + 1):
-            t = k / RATE
-            # Integer nanoseconds: exact, platform-independent stamps.
-            stamp = genpy.Time(nsecs=int(round(T0 * 1e9)) + k * int(round(1e9 / RATE)))
-            yield k, stamp, round(self.y_at(t), 9)
+    def duration(self):
+        return self.keys[-1][0]
 
 
-TRAJECTORIES = {
-    "probe_press": Trajectory("probe", "probe_link", 0.15, 0.0,
-                              [(0.0, 0.20), (0.3, 0.16), (0.7, 0.08), (1.0, 0.08), (1.4, 0.20),
-                               (1.6, 0.20)]),
-    "vessel_jaw": Trajectory("jaw", "jaw_link", 0.0335, 0.0,
-                             [(0.0, 0.009), (0.3, 0.003), (0.4, 0.003), (0.6, 0.009),
-                              (0.7, 0.009)]),
+def vertical(tool, frame, x, z, keys):
+    """A tool moving up and down at fixed x and z: keys (t, y)."""
+    return Trajectory(tool, frame, [(t, (x, y, z)) for t, y in keys])
+
+
+def samples(trajectories):
+    """(k, stamp, [(trajectory, position)]) at RATE over the longest trajectory."""
+    n = int(round(max(tr.duration() for tr in trajectories) * RATE))
+    for k in range(n + 1):
+        t = k / RATE
+        # Integer nanoseconds: exact, platform-independent stamps.
+        stamp = genpy.Time(nsecs=int(round(T0 * 1e9)) + k * int(round(1e9 / RATE)))
+        yield k, stamp, [(tr, tr.position_at(t)) for tr in trajectories]
+
+
+# The right grip is turned 180 degrees about z.
+TURNED = (0.0, 0.0, 1.0, 0.0)
+BAGS = {
+    "probe_press": [vertical("probe", "probe_link", 0.15, 0.0,
+                             [(0.0, 0.20), (0.3, 0.16), (0.7, 0.08), (1.0, 0.08), (1.4, 0.20),
+                              (1.6, 0.20)])],
+    "vessel_jaw": [vertical("jaw", "jaw_link", 0.0335, 0.0,
+                            [(0.0, 0.009), (0.3, 0.003), (0.4, 0.003), (0.6, 0.009),
+                             (0.7, 0.009)])],
+    "spinnability_grips": [
+        Trajectory("grip_left", "grip_left_link", [(0.0, (-0.00705, 0.0, 0.0)),
+                                                   (0.4, (-0.02705, 0.0, 0.0))]),
+        Trajectory("grip_right", "grip_right_link", [(0.0, (0.00705, 0.0, 0.0)),
+                                                     (0.4, (0.02705, 0.0, 0.0))], TURNED)],
+    "aorta_tools": [
+        vertical("arch_pusher", "arch_pusher_link", 0.0, 0.0, AORTA_ARCH_KEYS),
+        Trajectory("side_pusher", "side_pusher_link",
+                   [(t, (x, AORTA_SIDE_Y, 0.0)) for t, x in AORTA_SIDE_KEYS])],
 }
 
 
-class PullApart:
-    """Two tools moving apart along x at constant speed (the spinnability grips)."""
-
-    def __init__(self, tools, x0, speed, duration):
-        self.tools, self.x0, self.speed, self.duration = tools, x0, speed, duration
-
-    def samples(self):
-        n = int(round(self.duration * RATE))
-        for k in range(n + 1):
-            t = k / RATE
-            stamp = genpy.Time(nsecs=int(round(T0 * 1e9)) + k * int(round(1e9 / RATE)))
-            x = round(self.x0 + 0.5 * self.speed * t, 9)
-            # (tool, frame, x, quaternion x y z w): the right grip is turned 180 degrees about z.
-            yield k, stamp, [(self.tools[0][0], self.tools[0][1], -x, (0.0, 0.0, 0.0, 1.0)),
-                             (self.tools[1][0], self.tools[1][1], x, (0.0, 0.0, 1.0, 0.0))]
-
-
-SPINNABILITY = PullApart([("grip_left", "grip_left_link"), ("grip_right", "grip_right_link")],
-                         0.00705, 0.1, 0.4)
-
-
-def write_pull_topic_bag(path, traj):
+def write_topic_bag(path, trajectories):
     with rosbag.Bag(path, "w") as bag:
-        for k, stamp, poses in traj.samples():
-            for tool, _, x, q in poses:
+        for k, stamp, poses in samples(trajectories):
+            for tr, (x, y, z) in poses:
                 m = PoseStamped()
                 m.header.seq = k
                 m.header.stamp = stamp
                 m.header.frame_id = WORLD
-                m.pose.position.x = x
+                m.pose.position.x, m.pose.position.y, m.pose.position.z = x, y, z
                 (m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z,
-                 m.pose.orientation.w) = q
-                bag.write(f"/tools/{tool}/pose", m, t=stamp)
+                 m.pose.orientation.w) = tr.q
+                bag.write(f"/tools/{tr.tool}/pose", m, t=stamp)
 
 
-def write_pull_tf_bag(path, traj):
+def write_tf_bag(path, trajectories):
+    """One TFMessage per sample with every tool's transform."""
     with rosbag.Bag(path, "w") as bag:
-        for k, stamp, poses in traj.samples():
+        for k, stamp, poses in samples(trajectories):
             msg = TFMessage()
-            for _, frame, x, q in poses:
-                tr = TransformStamped()
-                tr.header.seq = k
-                tr.header.stamp = stamp
-                tr.header.frame_id = WORLD
-                tr.child_frame_id = frame
-                tr.transform.translation.x = x
-                (tr.transform.rotation.x, tr.transform.rotation.y, tr.transform.rotation.z,
-                 tr.transform.rotation.w) = q
-                msg.transforms.append(tr)
+            for tr, (x, y, z) in poses:
+                t = TransformStamped()
+                t.header.seq = k
+                t.header.stamp = stamp
+                t.header.frame_id = WORLD
+                t.child_frame_id = tr.frame
+                t.transform.translation.x, t.transform.translation.y = x, y
+                t.transform.translation.z = z
+                (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+                 t.transform.rotation.w) = tr.q
+                msg.transforms.append(t)
             bag.write("/tf", msg, t=stamp)
-
-
-def write_topic_bag(path, traj):
-    with rosbag.Bag(path, "w") as bag:
-        for k, stamp, y in traj.samples():
-            m = PoseStamped()
-            m.header.seq = k
-            m.header.stamp = stamp
-            m.header.frame_id = WORLD
-            m.pose.position.x, m.pose.position.y, m.pose.position.z = traj.x, y, traj.z
-            m.pose.orientation.w = 1.0
-            bag.write(f"/tools/{traj.tool}/pose", m, t=stamp)
-
-
-def write_tf_bag(path, traj):
-    with rosbag.Bag(path, "w") as bag:
-        for k, stamp, y in traj.samples():
-            tr = TransformStamped()
-            tr.header.seq = k
-            tr.header.stamp = stamp
-            tr.header.frame_id = WORLD
-            tr.child_frame_id = traj.frame
-            tr.transform.translation.x, tr.transform.translation.y = traj.x, y
-            tr.transform.translation.z = traj.z
-            tr.transform.rotation.w = 1.0
-            bag.write("/tf", TFMessage(transforms=[tr]), t=stamp)
 
 
 def main():
@@ -168,15 +164,11 @@ def main():
     ap.add_argument("--out", default=os.path.join(here, "..", "test", "data", "bags"))
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    for prefix, traj in TRAJECTORIES.items():
+    for prefix, trajectories in BAGS.items():
         for suffix, writer in (("topic", write_topic_bag), ("tf", write_tf_bag)):
             path = os.path.join(args.out, f"{prefix}_{suffix}.bag")
-            writer(path, traj)
+            writer(path, trajectories)
             print(f"make_trajectory_bags: {os.path.normpath(path)} ({os.path.getsize(path)} bytes)")
-    for suffix, writer in (("topic", write_pull_topic_bag), ("tf", write_pull_tf_bag)):
-        path = os.path.join(args.out, f"spinnability_grips_{suffix}.bag")
-        writer(path, SPINNABILITY)
-        print(f"make_trajectory_bags: {os.path.normpath(path)} ({os.path.getsize(path)} bytes)")
     return 0
 
 

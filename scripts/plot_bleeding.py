@@ -4,14 +4,17 @@ mps_run's output folder.
 
     build/devel/lib/mps_sim/mps_run config/scenes/vessel_cut_2d.yaml --out out/cut
     /usr/bin/python3 scripts/plot_bleeding.py out/cut [--out DIR] [--wall damage|stress]
-        [--at T ...] [--view xy|xz|yz]
+        [--at T ...] [--view xy|xz|yz] [--slab S]
 
 Writes into DIR (default: the run's folder):
   bleeding_frames.png   snapshots (default: the first frame, the last before the first cut, and
                         three after it): the wall coloured by damage (share of broken bonds) or by
                         von Mises stress, the blood inside the vessel in blue, the blood that has
                         left it (the bleeding jet) in red, the tools and fixed walls in grey. A 3D
-                        run is drawn as a projection onto --view (default: its two longest extents)
+                        run is drawn on --view (default: its two longest extents): the slab of
+                        half-thickness --slab (default 1.5 mm) through the middle, and the bled
+                        blood at every depth; the view is the first frame's extent and half of
+                        it again round it
   bleeding_rate.png     the cumulative leaked volume (the leaked_volume probe) and the bleeding
                         rate (its slope over each reporting interval, and the rate of each
                         bleeding event) against time, with the cuts and ruptures marked
@@ -28,8 +31,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mps_output import (KIND_FLUID, KIND_SOLID, read_csv, read_events, read_frames,  # noqa: E402
-                        read_vtu)
+from mps_output import (KIND_FLUID, KIND_SOLID, KIND_WALL, read_csv, read_events,  # noqa: E402
+                        read_frames, read_vtu)
 
 BREACH_EVENTS = ("wall_cut", "wall_ruptured")
 BLEEDING_EVENTS = ("bleeding_start", "bleeding_ongoing", "bleeding_stop")
@@ -58,14 +61,17 @@ def snapshot_times(frames, events, wanted):
     return [0.0, before] + list(np.linspace(cut, end, 4)[1:])
 
 
-def draw_frame(ax, v, axes, wall_field, vmax):
+def draw_frame(ax, v, axes, wall_field, vmax, slab):
     x = 1e3 * v["position"]
     a, b = axes
-    fixed = (v["kind"] != KIND_FLUID) & (v["kind"] != KIND_SOLID) & (v["kind"] != 2)
-    wall = v["kind"] == KIND_SOLID
+    depth = 3 - a - b
+    middle = 0.5 * (x[:, depth].min() + x[:, depth].max())
+    in_slab = np.abs(x[:, depth] - middle) <= 1e3 * slab if np.ptp(x[:, 2]) > 0 else True
+    fixed = (v["kind"] == KIND_WALL) & in_slab
+    wall = (v["kind"] == KIND_SOLID) & in_slab
     blood = v["kind"] == KIND_FLUID
     leaked = blood & (v.get("leaked", np.zeros(len(x))) > 0)
-    inside = blood & ~leaked
+    inside = blood & ~leaked & in_slab
     ax.scatter(x[fixed, a], x[fixed, b], s=1, c="0.7", lw=0)
     sc = ax.scatter(x[wall, a], x[wall, b], s=2, c=v[wall_field][wall], cmap="viridis",
                     vmin=0.0, vmax=vmax, lw=0)
@@ -76,7 +82,7 @@ def draw_frame(ax, v, axes, wall_field, vmax):
     return sc
 
 
-def plot_frames(out, run, events, wall, wanted, view):
+def plot_frames(out, run, events, wall, wanted, view, slab):
     frames = read_frames(run)
     if not frames:
         return None
@@ -92,11 +98,17 @@ def plot_frames(out, run, events, wall, wanted, view):
         vmax = max(max(float(np.percentile(v[field][v["kind"] == KIND_SOLID], 99)) for _, v in data),
                    1.0)
     axes = view_axes(data[0][1], view)
-    fig, panels = plt.subplots(1, len(data), figsize=(3.2 * len(data), 3.6), squeeze=False,
+    fig, panels = plt.subplots(1, len(data), figsize=(3.6 * len(data), 4.2), squeeze=False,
                                sharex=True, sharey=True)
     sc = None
+    # The first frame's extent and half of it again round it: a jet beyond is cut off.
+    first = 1e3 * data[0][1]["position"][:, axes]
+    lo, hi = first.min(axis=0), first.max(axis=0)
+    margin = 0.5 * (hi - lo).max()
     for ax, (t, v) in zip(panels[0], data):
-        sc = draw_frame(ax, v, axes, field, vmax)
+        sc = draw_frame(ax, v, axes, field, vmax, slab)
+        ax.set_xlim(lo[0] - margin, hi[0] + margin)
+        ax.set_ylim(lo[1] - margin, hi[1] + margin)
         ax.set_aspect("equal", adjustable="box")
         leaked = int(np.sum((v["kind"] == KIND_FLUID) & (v.get("leaked", 0) > 0)))
         ax.set_title("t = %.3f s, %d bled" % (t, leaked), fontsize=9)
@@ -138,7 +150,8 @@ def plot_rate(out, probes, events, three_d):
                 ax.axvline(time, color="0.4", lw=0.8, ls="--" if kind == "wall_cut" else ":")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
-    bottom.legend(fontsize=8)
+    if bottom.get_legend_handles_labels()[0]:
+        bottom.legend(fontsize=8)
     fig.tight_layout()
     path = os.path.join(out, "bleeding_rate.png")
     fig.savefig(path, dpi=110)
@@ -153,6 +166,7 @@ def main():
     ap.add_argument("--wall", choices=("damage", "stress"), default="damage")
     ap.add_argument("--at", type=float, action="append", help="snapshot time (repeatable)")
     ap.add_argument("--view", choices=("xy", "xz", "yz"), help="projection plane of a 3D run")
+    ap.add_argument("--slab", type=float, default=0.0015, help="half-thickness (m) of a 3D slab")
     a = ap.parse_args()
     out = a.out or a.run
     os.makedirs(out, exist_ok=True)
@@ -161,7 +175,7 @@ def main():
     frames = read_frames(a.run)
     three_d = bool(frames) and np.ptp(read_vtu(frames[0][1])["position"][:, 2]) > 0.0
     print(plot_rate(out, probes, events, three_d))
-    print(plot_frames(out, a.run, events, a.wall, a.at, a.view))
+    print(plot_frames(out, a.run, events, a.wall, a.at, a.view, a.slab))
 
 
 if __name__ == "__main__":
