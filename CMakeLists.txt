@@ -116,6 +116,9 @@ if(MPS_BUILD_FUZZERS)
   add_executable(scene_loader_fuzzer fuzz/scene_loader_fuzzer.cpp)
   target_link_libraries(scene_loader_fuzzer mps_core)
   target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+  add_executable(geometry_loader_fuzzer fuzz/geometry_loader_fuzzer.cpp)
+  target_link_libraries(geometry_loader_fuzzer mps_core)
+  target_link_options(geometry_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
 install(TARGETS mps_core mps_ros mps_sim_node mps_sim_nodelet mps_run mps_bench mps_accuracy

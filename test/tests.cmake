@@ -94,6 +94,7 @@ mps_add_test(stability_cut_at_peak_pressure stability test/stability/cut_at_peak
   TIMEOUT 120)
 mps_add_test(stability_pulsatile_long_run stability test/stability/pulsatile_long_run_test.cpp
   TIMEOUT 900)
+mps_add_test(stability_aorta stability test/stability/aorta_test.cpp TIMEOUT 600)
 foreach(t stability_vessel_hard_cases stability_vessel_rupture stability_cut_at_peak_pressure
     stability_pulsatile_long_run)
   if(TARGET ${t})

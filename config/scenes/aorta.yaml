@@ -85,4 +85,5 @@ probes:
   - {type: tool_wrench, name: side_pusher, tool: side_pusher}
   - {type: pressure_at, name: arch_pressure, point: [0.0, 0.013, 0.0]}
   - {type: max_density_error, name: max_density_error}
-output: {frame_interval: 0.02, vtu: true, probe_every: 5}
+# The display surface of the blood (frames/surface_*.vtp, and surface/blood in the node).
+output: {frame_interval: 0.02, vtu: true, probe_every: 5, surface: true}

@@ -29,10 +29,7 @@ std::unique_ptr<Effect> Bleeding::create(const ParamReader& params, World& world
 }
 
 const Bleeding* Bleeding::of(const Pipeline& pipeline) {
-  for (const auto& e : pipeline) {
-    if (const auto* b = dynamic_cast<const Bleeding*>(e.get())) return b;
-  }
-  return nullptr;
+  return find_effect<Bleeding>(pipeline);
 }
 
 Bleeding::Bleeding(World& world, Settings settings)

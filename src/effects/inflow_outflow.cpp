@@ -62,7 +62,7 @@ std::unique_ptr<Effect> Inflow::create(const ParamReader& params, World& world) 
   }
 }
 
-Inflow::Inflow(World& world, Settings settings) : settings_(settings), l0_(world.spacing) {
+Inflow::Inflow(World& world, const Settings& settings) : settings_(settings), l0_(world.spacing) {
   // One entry per lattice column of the blood in the region (keyed by its rounded lattice
   // index; the entry keeps the exact coordinates of the lattice).
   const int a = settings_.axis, t1 = (a + 1) % 3, t2 = (a + 2) % 3;
@@ -147,7 +147,7 @@ std::unique_ptr<Effect> Outflow::create(const ParamReader& params, World& world)
                                    read_box(params, world));
 }
 
-Outflow::Outflow(World& world, Index material, FlowBox region)
+Outflow::Outflow(World& world, Index material, const FlowBox& region)
     : material_(material), region_(region) {
   if (!world.particles.has_field(kRelease)) world.particles.add_scalar_field(kRelease);
 }

@@ -31,12 +31,8 @@ TEST(PulsatileLongRun, ThreeMinutesStayBoundedAndAccountForEveryParticle) {
                       {"spacing=0.001", "time_step.max_dt=0.001", "effects[2].amplitude=0.5",
                        "effects[2].period=1.0"});
   mps::World& w = *scene.world;
-  const mps::Inflow* in = nullptr;
-  const mps::Outflow* out = nullptr;
-  for (const auto& e : scene.stepper->pipeline()) {
-    if (const auto* i = dynamic_cast<const mps::Inflow*>(e.get())) in = i;
-    if (const auto* o = dynamic_cast<const mps::Outflow*>(e.get())) out = o;
-  }
+  const auto* in = mps::find_effect<mps::Inflow>(scene.stepper->pipeline());
+  const auto* out = mps::find_effect<mps::Outflow>(scene.stepper->pipeline());
   ASSERT_TRUE(in != nullptr && out != nullptr);
   const std::size_t initial = w.particles.size();
   const std::size_t initial_fluid = w.count(mps::ParticleKind::Fluid);

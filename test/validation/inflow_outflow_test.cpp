@@ -33,12 +33,8 @@ Flow run(const std::vector<std::string>& overrides, double window_start, double 
   Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/channel_flow_2d.yaml",
                            EffectRegistry::builtin(), overrides);
   World& w = *scene.world;
-  const Inflow* in = nullptr;
-  const Outflow* out = nullptr;
-  for (const auto& e : scene.stepper->pipeline()) {
-    if (const auto* i = dynamic_cast<const Inflow*>(e.get())) in = i;
-    if (const auto* o = dynamic_cast<const Outflow*>(e.get())) out = o;
-  }
+  const auto* in = find_effect<Inflow>(scene.stepper->pipeline());
+  const auto* out = find_effect<Outflow>(scene.stepper->pipeline());
   EXPECT_TRUE(in != nullptr && out != nullptr);
   Flow f;
   f.fewest = w.particles.size();

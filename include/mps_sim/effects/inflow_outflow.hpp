@@ -39,7 +39,7 @@ class Inflow : public Effect {
   };
   // The cross-section is taken from the particles of `material` in the region (none: throws
   // std::invalid_argument).
-  Inflow(World& world, Settings settings);
+  Inflow(World& world, const Settings& settings);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "inflow"; }
@@ -60,7 +60,7 @@ class Inflow : public Effect {
 
 class Outflow : public Effect {
  public:
-  Outflow(World& world, Index material, FlowBox region);
+  Outflow(World& world, Index material, const FlowBox& region);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "outflow"; }
