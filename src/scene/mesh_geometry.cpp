@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <unordered_map>
 
 namespace mps {
@@ -29,6 +30,21 @@ struct VertexHash {
   }
 };
 
+// assimp 5.2's PLY reader loops for ever on a header without `end_header` (found by
+// fuzz/geometry_loader_fuzzer.cpp): the header is checked here first. It is text, "ply" first and
+// "end_header" last, and the PLY specification keeps it short; 64 KiB is plenty.
+void check_ply_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(f.gcount()));
+  if (head.rfind("ply", 0) != 0) throw GeometryError(path + ": not a PLY file (no 'ply' line)");
+  const std::size_t end = head.find("end_header");
+  if (end == std::string::npos) {
+    throw GeometryError(path + ": the PLY header has no end_header line in its first 64 KiB");
+  }
+}
+
 }  // namespace
 
 SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
@@ -46,6 +62,7 @@ SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
   if (!(scale > 0.0) || !std::isfinite(scale)) {
     throw GeometryError(path + ": scale must be > 0", "scale");
   }
+  if (ext == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   // Triangulate polygons, join identical vertices, bake node transforms into the vertices.
   const aiScene* scene =
