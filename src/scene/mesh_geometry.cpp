@@ -1,6 +1,5 @@
 #include "mps_sim/scene/mesh_geometry.hpp"
 
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
@@ -11,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace mps {
 
@@ -63,12 +64,12 @@ SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
     throw GeometryError(path + ": scale must be > 0", "scale");
   }
   if (ext == ".ply") check_ply_header(path);
+  // No post-processing: assimp 5.2's Triangulate step aborts the process (ai_assert, enabled in
+  // Debian's build) on some malformed faces (found by fuzz/geometry_loader_fuzzer.cpp). The
+  // polygons are fanned into triangles here, vertices joined and node transforms applied below.
   Assimp::Importer importer;
-  // Triangulate polygons, join identical vertices, bake node transforms into the vertices.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices);
-  if (!scene) {
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');
     throw GeometryError(path + ": cannot read the mesh (" + (why.empty() ? "unknown error" : why) +
@@ -79,11 +80,10 @@ SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
   SurfaceMesh out;
   std::unordered_map<VertexKey, std::uint32_t, VertexHash> index;
   std::size_t skipped = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
+  const auto add_mesh = [&](const aiMesh* mesh, const aiMatrix4x4& transform) {
     std::vector<std::uint32_t> local(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
+      const aiVector3D p = transform * mesh->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         throw GeometryError(path + ": vertex " + std::to_string(v) + " is not finite");
       }
@@ -94,14 +94,40 @@ SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {  // points and lines: no surface
+      if (face.mNumIndices < 3) {  // points and lines: no surface
         ++skipped;
         continue;
       }
-      const std::array<std::uint32_t, 3> t = {local[face.mIndices[0]], local[face.mIndices[1]],
-                                              local[face.mIndices[2]]};
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // degenerate
-      out.triangles.push_back(t);
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw GeometryError(path + ": face " + std::to_string(f) + " names vertex " +
+                              std::to_string(face.mIndices[k]) + " of " +
+                              std::to_string(mesh->mNumVertices));
+        }
+      }
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {  // a fan over the (convex) polygon
+        const std::array<std::uint32_t, 3> t = {local[face.mIndices[0]], local[face.mIndices[k]],
+                                                local[face.mIndices[k + 1]]};
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // degenerate
+        out.triangles.push_back(t);
+      }
+    }
+  };
+  // The node tree places the meshes (an identity for STL and PLY, usually for OBJ too).
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> nodes = {
+      {scene->mRootNode, scene->mRootNode->mTransformation}};
+  while (!nodes.empty()) {
+    const auto [node, transform] = nodes.back();
+    nodes.pop_back();
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      if (node->mMeshes[k] >= scene->mNumMeshes) {
+        throw GeometryError(path + ": a node names mesh " + std::to_string(node->mMeshes[k]) +
+                            " of " + std::to_string(scene->mNumMeshes));
+      }
+      add_mesh(scene->mMeshes[node->mMeshes[k]], transform);
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) {
+      nodes.emplace_back(node->mChildren[c], transform * node->mChildren[c]->mTransformation);
     }
   }
   if (out.triangles.empty()) {

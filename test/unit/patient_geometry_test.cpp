@@ -366,6 +366,21 @@ TEST(PatientGeometry, MeshSphereSignedDistance) {
   EXPECT_NEAR(hi.z(), -1.5e-3, 1e-12);  // cut to the clip box
 }
 
+// Polygons are fanned into triangles by the reader (assimp's own Triangulate step can abort the
+// process on malformed faces, found by the fuzzer): a cube of six quads is twelve triangles,
+// closed, enclosing its volume.
+TEST(PatientGeometry, MeshQuadsAreFannedIntoTriangles) {
+  const fs::path dir = temp_dir("quads");
+  write_text(dir / "cube.obj",
+             "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+             "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n");
+  const mps::SurfaceMesh m = mps::read_mesh_geometry((dir / "cube.obj").string(), 0.01);
+  EXPECT_EQ(m.vertices.size(), 8u);
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_EQ(m.open_edges(), 0u);
+  EXPECT_NEAR(m.enclosed_volume(), 1e-6, 1e-12);
+}
+
 TEST(PatientGeometry, MeshSphereFillsItsVolume) {
   const fs::path dir = temp_dir("sphere_fill");
   const Vec3 c(2.0, 3.0, -1.0);  // mm
