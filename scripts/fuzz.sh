@@ -40,7 +40,7 @@ make -C build-fuzz -j"$(nproc)" "${target}_fuzzer" >> build-fuzz.log 2>&1 \
 out="out/fuzz/$target"
 mkdir -p "$out/corpus" "test/fuzz/${target}_corpus"
 # One process: the machine has two cores and the build tree stays usable alongside.
-ASAN_OPTIONS=detect_leaks=1 "build-fuzz/devel/lib/mps_sim/${target}_fuzzer" \
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/test/fuzz/lsan_suppressions.txt" "build-fuzz/devel/lib/mps_sim/${target}_fuzzer" \
   "$out/corpus" "test/fuzz/$target" "test/fuzz/${target}_corpus" "${extra[@]}" \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$out/" 2>&1 | tee "$out/log.txt" | grep -E \

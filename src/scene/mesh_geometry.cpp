@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -31,18 +32,36 @@ struct VertexHash {
   }
 };
 
-// assimp 5.2's PLY reader loops for ever on a header without `end_header` (found by
-// fuzz/geometry_loader_fuzzer.cpp): the header is checked here first. It is text, "ply" first and
-// "end_header" last, and the PLY specification keeps it short; 64 KiB is plenty.
+// assimp 5.2's PLY reader is fragile on malformed headers (it loops for ever on a header without
+// `end_header` or with a broken `property` line; found by fuzz/geometry_loader_fuzzer.cpp), so the
+// header is checked here first, line by line against the PLY grammar: "ply", "format F 1.0",
+// "comment ...", "obj_info ...", "element NAME COUNT", "property TYPE NAME", "property list TYPE
+// TYPE NAME", "end_header", in printable ASCII, within 64 KiB.
 void check_ply_header(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
   f.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(f.gcount()));
-  if (head.rfind("ply", 0) != 0) throw GeometryError(path + ": not a PLY file (no 'ply' line)");
-  const std::size_t end = head.find("end_header");
-  if (end == std::string::npos) {
-    throw GeometryError(path + ": the PLY header has no end_header line in its first 64 KiB");
+  const auto bad = [&](const std::string& why) {
+    throw GeometryError(path + ": not a valid PLY header (" + why + ")");
+  };
+  static const std::regex kLine(
+      "ply|format (ascii|binary_little_endian|binary_big_endian) 1\\.0|(comment|obj_info)( .*)?|"
+      "element [A-Za-z_][A-Za-z0-9_-]* [0-9]+|property [a-z0-9]+ [A-Za-z_][A-Za-z0-9_-]*|"
+      "property list [a-z0-9]+ [a-z0-9]+ [A-Za-z_][A-Za-z0-9_-]*|end_header");
+  std::size_t pos = 0;
+  for (int n = 1;; ++n) {
+    const std::size_t eol = head.find('\n', pos);
+    if (eol == std::string::npos) bad("no end_header line in its first 64 KiB");
+    std::string line = head.substr(pos, eol - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos = eol + 1;
+    for (const char c : line) {
+      if (c < 0x20 || c > 0x7e) bad("line " + std::to_string(n) + " is not printable ASCII");
+    }
+    if (n == 1 && line != "ply") bad("no 'ply' line first");
+    if (!std::regex_match(line, kLine)) bad("line " + std::to_string(n) + ": '" + line + "'");
+    if (line == "end_header") return;
   }
 }
 

@@ -808,12 +808,16 @@ TEST(PatientGeometry, BadMeshFiles) {
                         "unsupported mesh format '.xyz'");
   write_text(dir / "garbage.ply", "not a ply file\n\x01\x02\x03");
   expect_geometry_error(dir, mesh_body("garbage.ply"), kBodyLine, "file", d + "garbage.ply",
-                        "not a PLY file");
+                        "no 'ply' line first");
   // The fuzzer's find: a PLY header without end_header, on which assimp's reader hangs.
   write_text(dir / "no_end.ply",
              "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n");
   expect_geometry_error(dir, mesh_body("no_end.ply"), kBodyLine, "file", d + "no_end.ply",
                         "no end_header");
+  write_text(dir / "bad_property.ply",
+             "ply\nformat ascii 1.0\nelement vertex 8\npropert\xef\xef float x\nend_header\n");
+  expect_geometry_error(dir, mesh_body("bad_property.ply"), kBodyLine, "file",
+                        d + "bad_property.ply", "line 4 is not printable ASCII");
   // Not closed: a cube without its last face (two triangles): four open edges.
   write_obj(dir / "open_cube.obj", cube(2));
   expect_geometry_error(dir, mesh_body("open_cube.obj", ", scale: 0.01"), kBodyLine, "file",
