@@ -23,7 +23,11 @@ seconds="${1:-600}"
 target="${2:-scene_loader}"
 case "$target" in
   scene_loader) extra=(-dict=test/fuzz/scene.dict -max_len=8192) ;;
-  geometry_loader) extra=(-max_len=65536) ;;
+  # assimp sizes its arrays by the counts a file claims, so a bogus count in a PLY body is a huge
+  # allocation: a std::bad_alloc that read_mesh_geometry turns into a GeometryError, but one that
+  # ASan reports as out-of-memory whatever it is told. Fork mode logs those (oom-* files) and
+  # goes on; crashes, leaks and hangs still stop it.
+  geometry_loader) extra=(-max_len=65536 -fork=1 -ignore_ooms=1 -ignore_timeouts=0 -ignore_crashes=0) ;;
   *) echo "fuzz.sh: unknown target '$target' (scene_loader or geometry_loader)" >&2; exit 2 ;;
 esac
 bash scripts/setup.sh --fuzz
@@ -46,5 +50,10 @@ ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/test/fuzz/lsan_suppr
   -print_final_stats=1 -artifact_prefix="$out/" 2>&1 | tee "$out/log.txt" | grep -E \
   "^#[0-9]+ +(pulse|DONE)|ERROR|SUMMARY|stat::" || true
 status="${PIPESTATUS[0]}"
-ls "$out"/crash-* "$out"/timeout-* "$out"/oom-* 2>/dev/null && status=1
+# Any failure file fails the run (out-of-memory ones only for the scene loader: see above).
+failures=("$out"/crash-* "$out"/timeout-* "$out"/leak-*)
+[ "$target" = scene_loader ] && failures+=("$out"/oom-*)
+for f in "${failures[@]}"; do
+  if [ -e "$f" ]; then echo "$f"; status=1; fi
+done
 exit "$status"
