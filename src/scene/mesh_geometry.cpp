@@ -40,7 +40,7 @@ struct VertexHash {
 // TYPE NAME", "end_header", in printable ASCII, within 64 KiB.
 void check_ply_header(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  std::string head(64 * 1024, '\0');
+  std::string head(std::size_t{64} * 1024, '\0');
   f.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(f.gcount()));
   const auto bad = [&](const std::string& why) {
