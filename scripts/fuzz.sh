@@ -24,7 +24,7 @@ target="${2:-scene_loader}"
 case "$target" in
   scene_loader) extra=(-dict=test/fuzz/scene.dict -max_len=8192) ;;
   # assimp sizes its arrays by the counts a file claims, so a bogus count in a PLY body is a huge
-  # allocation: a std::bad_alloc that read_mesh_geometry turns into a GeometryError, but one that
+  # allocation: a std::bad_alloc that the scene loader turns into a scene error, but one that
   # ASan reports as out-of-memory whatever it is told. Fork mode logs those (oom-* files) and
   # goes on; crashes, leaks and hangs still stop it.
   geometry_loader) extra=(-max_len=65536 -fork=1 -ignore_ooms=1 -ignore_timeouts=0 -ignore_crashes=0) ;;

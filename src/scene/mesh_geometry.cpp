@@ -7,7 +7,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -88,14 +87,7 @@ SurfaceMesh read_mesh_geometry(const std::string& path, double scale) {
   // Debian's build) on some malformed faces (found by fuzz/geometry_loader_fuzzer.cpp). The
   // polygons are fanned into triangles here, vertices joined and node transforms applied below.
   Assimp::Importer importer;
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFile(path, 0);
-  } catch (const std::exception& e) {
-    // assimp sizes its arrays by the counts a file claims: a bogus count is a failed allocation
-    // (std::bad_alloc; found by the fuzzer), an error of the file like any other.
-    throw GeometryError(path + ": cannot read the mesh (" + e.what() + ")");
-  }
+  const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');

@@ -287,59 +287,37 @@ class AspectRatio : public Probe {
   int d_;
 };
 
-// The air particles still in the bubble (BubbleWatch, which the scene must list).
-class BubbleAir : public Probe {
+// One number that an effect keeps: the air still in the bubble (BubbleWatch), the blood leaked
+// through breaches (Bleeding), the volume that entered or left (Inflow, Outflow). The effect is
+// looked up in the stepper's pipeline at each sample (probes hold no pointer into it); the loader
+// has checked that the scene lists it.
+template <typename E>
+class EffectValue : public Probe {
  public:
-  explicit BubbleAir(std::string name) : name_(std::move(name)) {}
+  EffectValue(std::string name, double (*value)(const E&))
+      : name_(std::move(name)), value_(value) {}
   std::vector<std::string> columns() const override { return {name_}; }
   void sample(const World&, const Stepper& stepper, const StepReport&,
               std::vector<double>& out) const override {
-    for (const auto& e : stepper.pipeline()) {
-      if (const auto* b = dynamic_cast<const BubbleWatch*>(e.get())) {
-        out.push_back(static_cast<double>(b->bubble_air()));
-        return;
-      }
-    }
-    out.push_back(std::nan(""));
+    const E* e = find_effect<E>(stepper.pipeline());
+    out.push_back(e != nullptr ? value_(*e) : std::nan(""));
   }
 
  private:
   std::string name_;
+  double (*value_)(const E&);
 };
 
-// The blood volume that has leaked through breaches so far (the bleeding detector's total).
-class LeakedVolume : public Probe {
- public:
-  explicit LeakedVolume(std::string name) : name_(std::move(name)) {}
-  std::vector<std::string> columns() const override { return {name_}; }
-  void sample(const World&, const Stepper& stepper, const StepReport&,
-              std::vector<double>& out) const override {
-    const Bleeding* b = Bleeding::of(stepper.pipeline());
-    out.push_back(b ? b->leaked_volume() : std::nan(""));
-  }
-
- private:
-  std::string name_;
-};
-
-// The volume that entered through the inlet (inflow) or left through the outlet (outflow).
-template <typename Boundary>
-class PassedVolume : public Probe {
- public:
-  explicit PassedVolume(std::string name) : name_(std::move(name)) {}
-  std::vector<std::string> columns() const override { return {name_}; }
-  void sample(const World&, const Stepper& stepper, const StepReport&,
-              std::vector<double>& out) const override {
-    double v = 0.0;
-    for (const auto& e : stepper.pipeline()) {
-      if (const auto* b = dynamic_cast<const Boundary*>(e.get())) v += b->volume();
-    }
-    out.push_back(v);
-  }
-
- private:
-  std::string name_;
-};
+// The probe `type` reading `value` of the effect `effect` (its scene name), which must be listed.
+template <typename E>
+std::unique_ptr<Probe> effect_value(const ParamReader& p, const Pipeline& pipeline,
+                                    const std::string& type, const std::string& effect,
+                                    double (*value)(const E&)) {
+  p.expect_keys({"type", "name"});
+  if (find_effect<E>(pipeline) == nullptr)
+    p.fail("type", type + " needs the " + effect + " effect");
+  return std::make_unique<EffectValue<E>>(p.text("name", type), value);
+}
 
 }  // namespace
 
@@ -362,23 +340,18 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pi
       return std::make_unique<AspectRatio>(name, material_of(p, w, true), d);
     return std::make_unique<MeanVelocity>(name, material_of(p, w, true), d);
   }
-  if (type == "inflow_volume" || type == "outflow_volume") {
-    p.expect_keys({"type", "name"});
-    const std::string needs = type == "inflow_volume" ? "inflow" : "outflow";
-    if (std::none_of(pipeline.begin(), pipeline.end(),
-                     [&](const auto& e) { return e->name() == needs; })) {
-      p.fail("type", type + " needs the " + needs + " effect");
-    }
-    if (type == "inflow_volume") return std::make_unique<PassedVolume<Inflow>>(name);
-    return std::make_unique<PassedVolume<Outflow>>(name);
+  if (type == "inflow_volume") {
+    return effect_value<Inflow>(p, pipeline, type, "inflow",
+                                [](const Inflow& e) { return e.volume(); });
+  }
+  if (type == "outflow_volume") {
+    return effect_value<Outflow>(p, pipeline, type, "outflow",
+                                 [](const Outflow& e) { return e.volume(); });
   }
   if (type == "bubble_air") {
-    p.expect_keys({"type", "name"});
-    if (std::none_of(pipeline.begin(), pipeline.end(),
-                     [](const auto& e) { return e->name() == "bubble"; })) {
-      p.fail("type", "bubble_air needs the bubble effect");
-    }
-    return std::make_unique<BubbleAir>(name);
+    return effect_value<BubbleWatch>(p, pipeline, type, "bubble", [](const BubbleWatch& e) {
+      return static_cast<double>(e.bubble_air());
+    });
   }
   if (type == "pressure_at") {
     p.expect_keys({"type", "name", "point"});
@@ -409,9 +382,8 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pi
     return std::make_unique<ToolWrench>(name, k, d);
   }
   if (type == "leaked_volume") {
-    p.expect_keys({"type", "name"});
-    if (!Bleeding::of(pipeline)) p.fail("type", "leaked_volume needs the bleeding effect");
-    return std::make_unique<LeakedVolume>(name);
+    return effect_value<Bleeding>(p, pipeline, type, "bleeding",
+                                  [](const Bleeding& e) { return e.leaked_volume(); });
   }
   p.fail("type",
          "unknown probe type '" + type +
