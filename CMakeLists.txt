@@ -17,6 +17,10 @@ find_package(OpenMP REQUIRED)
 find_package(urdfdom REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# Algebraic multigrid for the PPE (preconditioner: amg): hypre, built on MPI in Debian.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 # Geometry: patient images (NIfTI), triangle meshes (assimp) and level sets / iso-surfaces (OpenVDB).
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
@@ -47,6 +51,7 @@ add_library(mps_core
   src/pressure/pressure_solver.cpp
   src/pressure/cholmod_solver.cpp
   src/pressure/cg_solver.cpp
+  src/pressure/amg_cg_solver.cpp
   src/effects/bleeding.cpp
   src/effects/bubble_watch.cpp
   src/effects/contact.cpp
@@ -80,11 +85,11 @@ add_library(mps_core
   src/io/particle_surface.cpp
 )
 target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR})
+target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR} ${HYPRE_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY}
   ${urdfdom_LIBRARIES})
 target_link_libraries(mps_core PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI2_LIBRARY}
-  ${ZNZ_LIBRARY})
+  ${ZNZ_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX)
 target_compile_options(mps_core PRIVATE -Wall -Wextra)
 
 # ---- the ROS layer: a thin wrapper around the core --------------------------------------------------

@@ -7,6 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake catkin            # compiler, CMake, catkin (Debian's ROS 1 build system)
   libeigen3-dev libsuitesparse-dev        # linear algebra, CHOLMOD
+  libhypre-dev                            # algebraic multigrid for the PPE (pulls in OpenMPI)
   libyaml-cpp-dev liburdfdom-dev          # scene files, tool geometry from URDF
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   libopenvdb-dev libboost-iostreams-dev   # level sets and iso-surfaces (FindOpenVDB needs iostreams)

@@ -47,8 +47,9 @@ std::unique_ptr<PressureSolver> make_cg_solver(const PressureSettings& s) {
     return std::make_unique<CgSolver<Eigen::IncompleteCholesky<double>>>(
         "cg/incomplete_cholesky", s.tolerance, s.max_iterations);
   }
+  if (s.preconditioner == "amg") return make_amg_cg_solver(s);
   throw std::invalid_argument("unknown preconditioner '" + s.preconditioner +
-                              "' (expected jacobi or incomplete_cholesky)");
+                              "' (expected jacobi, incomplete_cholesky or amg)");
 }
 
 }  // namespace mps

@@ -123,8 +123,9 @@ PressureSettings read_pressure(const ParamReader& r) {
   s.solver = p.text("solver", s.solver);
   if (s.solver != "cg" && s.solver != "cholmod") p.fail("solver", "expected cholmod or cg");
   s.preconditioner = p.text("preconditioner", s.preconditioner);
-  if (s.preconditioner != "jacobi" && s.preconditioner != "incomplete_cholesky") {
-    p.fail("preconditioner", "expected jacobi or incomplete_cholesky");
+  if (s.preconditioner != "jacobi" && s.preconditioner != "incomplete_cholesky" &&
+      s.preconditioner != "amg") {
+    p.fail("preconditioner", "expected jacobi, incomplete_cholesky or amg");
   }
   s.tolerance = p.positive("tolerance", s.tolerance);
   s.max_iterations = p.integer("max_iterations", s.max_iterations);

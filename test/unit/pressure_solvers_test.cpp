@@ -66,10 +66,11 @@ double relative_difference(const std::map<std::int64_t, double>& p,
 
 // The PPE of the state after one step: n* and the surface flags are those the step computed.
 struct AssembledSystem {
-  Scene scene = load({});
+  Scene scene;
   NeighborSearch neighbors;
   PpeSystem ppe;
-  AssembledSystem() {
+  explicit AssembledSystem(const std::vector<std::string>& overrides = {})
+      : scene(load(overrides)) {
     scene.stepper->step();
     const World& w = *scene.world;
     const double radius = (w.radii.largest() + 0.3) * w.spacing;
@@ -153,7 +154,7 @@ TEST(PressureSolvers, CholmodAndCgSolveTheSameSystem) {
 
   settings.solver = "cg";
   settings.tolerance = 1e-10;
-  for (const char* preconditioner : {"incomplete_cholesky", "jacobi"}) {
+  for (const char* preconditioner : {"incomplete_cholesky", "jacobi", "amg"}) {
     settings.preconditioner = preconditioner;
     Eigen::VectorXd iterative = Eigen::VectorXd::Zero(s.ppe.b.size());
     const SolveReport c = make_pressure_solver(settings)->solve(s.ppe.A, s.ppe.b, iterative);
@@ -184,6 +185,30 @@ TEST(PressureSolvers, CholmodAndCgGiveTheSamePressureOverSteps) {
     EXPECT_LE(relative_difference(pressure_by_id(*cg.world), pressure_by_id(*cholmod.world)), 1e-6)
         << "step " << step;
   }
+}
+
+// Multigrid's point: the iterations do not grow as the particles get finer. Jacobi-preconditioned
+// CG needs iterations that grow like 1 / l0 (the condition number grows like 1 / l0^2). Refining
+// the column from l0 to l0 / 4 (240 -> 3,840 particles) must multiply Jacobi's iterations by at
+// least 2 (measured: 40 -> 146) and AMG's by at most 1.5 (measured: 10 -> 11).
+TEST(PressureSolvers, MultigridIterationsStayFlatAsTheColumnIsRefined) {
+  const auto iterations = [](double spacing, const char* preconditioner) {
+    AssembledSystem s({"spacing=" + std::to_string(spacing)});
+    PressureSettings settings;
+    settings.preconditioner = preconditioner;
+    settings.tolerance = 1e-8;
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(s.ppe.b.size());
+    const SolveReport r = make_pressure_solver(settings)->solve(s.ppe.A, s.ppe.b, p);
+    EXPECT_TRUE(r.converged) << preconditioner << " at l0 = " << spacing;
+    return r.iterations;
+  };
+  const int jacobi_coarse = iterations(0.025, "jacobi");
+  const int jacobi_fine = iterations(0.00625, "jacobi");
+  const int amg_coarse = iterations(0.025, "amg");
+  const int amg_fine = iterations(0.00625, "amg");
+  EXPECT_GE(jacobi_fine, 2 * jacobi_coarse);
+  EXPECT_LE(amg_fine, 1.5 * amg_coarse);
+  EXPECT_LT(amg_fine, jacobi_fine / 4);
 }
 
 TEST(PressureSolvers, UnknownSolverIsRejected) {

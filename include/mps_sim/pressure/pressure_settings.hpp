@@ -7,7 +7,8 @@ namespace mps {
 struct PressureSettings {
   std::string solver = "cg";  // "cholmod" (direct) or "cg"
   // cg only: "jacobi" (default: the same accuracy as incomplete Cholesky at about half the cost
-  // on the shipped scenes, measured by mps_accuracy) or "incomplete_cholesky".
+  // on the shipped scenes, measured by mps_accuracy), "incomplete_cholesky" or "amg" (hypre's
+  // BoomerAMG: iterations nearly independent of the particle count, for large 3D scenes).
   std::string preconditioner = "jacobi";
   double tolerance = 1e-8;  // cg: relative residual |b - Ap| / |b|
   int max_iterations = 2000;

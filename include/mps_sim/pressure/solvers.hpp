@@ -8,5 +8,7 @@ namespace mps {
 
 std::unique_ptr<PressureSolver> make_cholmod_solver();
 std::unique_ptr<PressureSolver> make_cg_solver(const PressureSettings& settings);
+// CG preconditioned by algebraic multigrid (hypre BoomerAMG); make_cg_solver's "amg".
+std::unique_ptr<PressureSolver> make_amg_cg_solver(const PressureSettings& settings);
 
 }  // namespace mps
