@@ -53,7 +53,7 @@
 // incomplete Cholesky, tolerance 1e-8, as in the scene files):
 //   spacing    0.05, 0.025, 0.0125 m with dt scaled with l0 (constant Courant number)
 //   dt         2e-3, 1e-3, 5e-4 s at l0 = 0.025 m
-//   solver     cholmod (direct); cg + jacobi; cg + incomplete_cholesky (tolerance 1e-8)
+//   solver     cholmod (direct); cg + jacobi; cg + incomplete_cholesky; cg + amg (tolerance 1e-8)
 //   tolerance  cg relative residual 1e-4, 1e-6, 1e-8, with either preconditioner
 // --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
 // shared with the full run through the cache.
@@ -159,7 +159,7 @@ std::vector<Setting> dial_settings() {
     s.quick = dt >= 1e-3;
     t.push_back(s);
   }
-  for (const char* solver : {"cholmod", "cg+jacobi", "cg+incomplete_cholesky"}) {
+  for (const char* solver : {"cholmod", "cg+jacobi", "cg+incomplete_cholesky", "cg+amg"}) {
     Setting s = baseline();
     s.dial = "solver";
     s.value = solver;
@@ -169,7 +169,7 @@ std::vector<Setting> dial_settings() {
       s.solver = "cg";
       s.preconditioner = std::string(solver).substr(3);
     }
-    s.quick = std::string(solver) != "cg+jacobi";
+    s.quick = std::string(solver) == "cholmod" || std::string(solver) == "cg+incomplete_cholesky";
     t.push_back(s);
   }
   for (const char* pre : {"incomplete_cholesky", "jacobi"}) {
