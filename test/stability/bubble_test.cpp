@@ -41,17 +41,35 @@ struct BubbleRun {
   std::size_t released_before_burst = 0;
   std::size_t left_domain = 0;         // particles lost over the tank's walls
   std::size_t air_total_mismatch = 0;  // |air in the scene + released - initial|, max over steps
+  std::size_t min_bubble_air = 0;      // the fewest air particles in the bubble, over the run
+  double end_height = 0.0;             // the air's mean height at the end (m)
 };
 
-BubbleRun run(const std::vector<std::string>& overrides, double duration) {
-  Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/bubble_2d.yaml",
+// sqrt of the largest over the smallest eigenvalue of the air's position covariance (d x d).
+double aspect_ratio(const Particles& p, Index air, int d, const Vec3& mean) {
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d, d);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.material[i] != air) continue;
+    const Eigen::VectorXd x = (p.position[i] - mean).head(d);
+    c += x * x.transpose();
+  }
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(c).eigenvalues();
+  return std::sqrt(ev[d - 1] / ev[0]);
+}
+
+// Runs config/scenes/<scene>.yaml (up is +y in 2D, +z in 3D) for `duration` seconds.
+BubbleRun run(const std::vector<std::string>& overrides, double duration,
+              const std::string& scene_name = "bubble_2d") {
+  Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/" + scene_name + ".yaml",
                            EffectRegistry::builtin(), overrides);
   World& w = *scene.world;
+  const int d = w.dimension();
   const auto& watch = dynamic_cast<const BubbleWatch&>(*scene.stepper->pipeline().back());
   const Index air = w.material_index("air");
   std::size_t initial = 0, released = 0;
   for (const auto m : w.particles.material) initial += m == air;
   BubbleRun r;
+  r.min_bubble_air = initial;
   while (w.time < duration) {
     const StepReport report = scene.stepper->step();
     released += report.particles_released;
@@ -71,21 +89,18 @@ BubbleRun run(const std::vector<std::string>& overrides, double duration) {
     }
     const long mismatch = static_cast<long>(in + released) - static_cast<long>(initial);
     r.air_total_mismatch = std::max<std::size_t>(r.air_total_mismatch, std::labs(mismatch));
+    if (in > 0) r.end_height = mean[d - 1] / static_cast<double>(in);
     if (!watch.screen_formed() && in > 0) {
       mean /= static_cast<double>(in);
-      Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.material[i] != air) continue;
-        const Eigen::Vector2d x = (p.position[i] - mean).head<2>();
-        c += x * x.transpose();
+      if (w.time > 0.02) {
+        r.max_aspect_until_screen =
+            std::max(r.max_aspect_until_screen, aspect_ratio(p, air, d, mean));
       }
-      const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues();
-      if (w.time > 0.02)
-        r.max_aspect_until_screen = std::max(r.max_aspect_until_screen, std::sqrt(ev[1] / ev[0]));
-      if (w.time > 0.03) r.min_rise_until_screen = std::min(r.min_rise_until_screen, v.y() / in);
+      if (w.time > 0.03) r.min_rise_until_screen = std::min(r.min_rise_until_screen, v[d - 1] / in);
     }
     if (w.time <= 0.10) r.bubble_air_at_010 = watch.bubble_air();
     if (w.time <= 0.15) r.bubble_air_at_015 = watch.bubble_air();
+    r.min_bubble_air = std::min(r.min_bubble_air, watch.bubble_air());
   }
   r.events = scene.stepper->events().all();
   return r;
@@ -173,6 +188,39 @@ TEST(Bubble, HardCaseRealAirDensityRatio1000StaysStableAndBursts) {
   EXPECT_EQ(r.air_total_mismatch, 0u) << "every air particle is in the water or released";
   EXPECT_EQ(r.left_domain, 0u);
   EXPECT_LT(r.max_speed, 10.0);
+}
+
+// The 3D bubble (bubble_3d.yaml: 160 air particles, radius 3.5 l0) at 1000:1, with the options
+// of the 2D case but an air-air collision distance of 0.9 l0 instead of 0.7. With 0.7 the air
+// inside the bubble (smoothed density near air's own: a fifth of the 3D bubble's air, half of
+// the 2D one's) is squeezed to pairs 0.33 l0 apart while the weakly relaxed pressure of the whole
+// tank swings between 0 and 600 Pa in the first 15 ms, and then flies apart at 4-5 m/s: the
+// bubble sheds air (139 of 160 left at 0.03 s) and shed air reaches the surface at 0.031 s, an
+// early burst (at l0 = 0.7 mm too: 495 of 503 left, burst at 0.028 s; not resolution). With 0.8
+// the burst comes at 0.047 s. With 0.9 the bubble stays whole: measured with mps_run, 155-160 of
+// 160 in it until the burst at 0.084 s (screen 0.069 s; the shipped 10:1 scene: 0.111 s), none
+// lost; five variants (tau 0.005 and 0.02, max_dt 2.5e-4, courant 0.1, light distance 1.0) burst
+// at 0.074-0.088 s with 147-160 of 160 in the bubble and none lost. This window (to 0.06 s, 57 s
+// on one thread) keeps the test short, since 0.7's shedding shows by 0.03 s. Measured here: at
+// least 159 of 160 in the bubble, its height 17.1 mm (from 6 mm), the fastest particle 2.1 m/s.
+// Asserted with margins: no early burst, at most 15 air particles shed (the variants' worst by
+// 0.06 s: 8), none lost, the bubble rises, speeds bounded (5 m/s: 0.7's fliers reached 4.8).
+TEST(Bubble, HardCase3dRealAirDensityRatio1000RisesWhole) {
+  const BubbleRun r = run({"materials.air.density=1.2", "pressure.multiphase_gradient=pairwise",
+                           "pressure.relaxation_time=0.01", "collision.light_distance=0.9"},
+                          0.06, "bubble_3d");
+  std::printf(
+      "3D 1000:1 to 0.06 s: fewest in the bubble %zu of 160, height %.1f mm, max speed "
+      "%.2f m/s, burst %.3f s, lost %zu\n",
+      r.min_bubble_air, 1e3 * r.end_height, r.max_speed, r.first_event_time("bubble_burst"),
+      r.left_domain);
+  EXPECT_TRUE(std::isnan(r.first_event_time("bubble_burst"))) << "no shed air at the surface";
+  EXPECT_GE(r.min_bubble_air, 145u) << "the bubble stays whole while it rises";
+  EXPECT_EQ(r.released_before_burst, 0u);
+  EXPECT_EQ(r.air_total_mismatch, 0u) << "every air particle is in the water or released";
+  EXPECT_EQ(r.left_domain, 0u);
+  EXPECT_GT(r.end_height, 0.012) << "the bubble rises (from 6 mm)";
+  EXPECT_LT(r.max_speed, 5.0);
 }
 
 }  // namespace
