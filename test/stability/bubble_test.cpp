@@ -168,7 +168,8 @@ TEST(Bubble, HardCasesStrongSurfaceTensionAndWallContactStayStable) {
 // blows up at 0.025 s; without the air's collision distance it runs but the bubble breaks up
 // (11-51 of 60 air particles in it at 0.10 s, depending on dt). Measured here: screen at
 // 0.162 s, burst at 0.183 s, gone at 0.186 s, 59 of 60 in the bubble at 0.10 s, 1.6 m/s at
-// most (six variants of dt, tau and surface tension: burst at 0.161-0.183 s, 52-60 of 60).
+// most (six variants of dt, tau and surface tension: burst at 0.161-0.183 s, 52-60 of 60); the
+// build of aaa4f4f: screen 0.160 s, burst 0.172 s, gone 0.176 s, 55 of 60, 1.7 m/s.
 // Asserted: no NaN, bounded speeds, no particle lost over the tank's walls, no air lost but
 // at the burst, the bubble stays whole while it rises, reaches the surface and bursts.
 TEST(Bubble, HardCaseRealAirDensityRatio1000StaysStableAndBursts) {
@@ -193,8 +194,9 @@ TEST(Bubble, HardCaseRealAirDensityRatio1000StaysStableAndBursts) {
 // The 3D bubble (bubble_3d.yaml: 160 air particles, radius 3.5 l0) at 1000:1, with the options
 // of the 2D case but an air-air collision distance of 0.9 l0 instead of 0.7. With 0.7 the air
 // inside the bubble (smoothed density near air's own: a fifth of the 3D bubble's air, half of
-// the 2D one's) is squeezed to pairs 0.33 l0 apart while the weakly relaxed pressure of the whole
-// tank swings between 0 and 600 Pa in the first 15 ms, and then flies apart at 4-5 m/s: the
+// the 2D one's) is squeezed, its closest pair to 0.28 l0 (0.9: 0.58 l0), while the weakly relaxed
+// pressure of the whole tank swings between 0 and 600 Pa in the first 15 ms, and then flies
+// apart at 4-5 m/s (README, "The 3D bubble at 1000:1"): the
 // bubble sheds air (139 of 160 left at 0.03 s) and shed air reaches the surface at 0.031 s, an
 // early burst (at l0 = 0.7 mm too: 495 of 503 left, burst at 0.028 s; not resolution). With 0.8
 // the burst comes at 0.047 s. With 0.9 the bubble stays whole: measured with mps_run, 155-160 of
