@@ -40,6 +40,7 @@ catkin_package(
 add_library(mps_core
   src/mps/particles.cpp
   src/mps/neighbor_search.cpp
+  src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
   src/mps/surface_mesh.cpp
   src/pressure/ppe_system.cpp

@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
@@ -166,6 +167,27 @@ CollisionSettings read_collision(const ParamReader& r) {
   c.restitution = p.number("restitution", c.restitution);
   if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
   return c;
+}
+
+// shifting: {method: none | fickian, coefficient: A, max_shift: l0, free_surface: true,
+// fields: [...]} (particle_shifting.hpp). The default fields are the polymer stress and its log
+// conformation, those a viscoelastic fluid carries.
+ShiftingSettings read_shifting(const ParamReader& r) {
+  ShiftingSettings s;
+  for (const char* f : ViscoelasticStress::kFields) s.fields.emplace_back(f);
+  for (const char* f : ViscoelasticStress::kLogFields) s.fields.emplace_back(f);
+  if (!r.has("shifting")) return s;
+  const ParamReader p = r.child("shifting");
+  p.expect_keys({"method", "coefficient", "max_shift", "free_surface", "fields"});
+  s.method = p.text("method", s.method);
+  if (s.method != "none" && s.method != "fickian") p.fail("method", "expected none or fickian");
+  s.coefficient = p.positive("coefficient", s.coefficient);
+  if (s.coefficient > 0.5) p.fail("coefficient", "must be <= 0.5 (larger overshoots the lattice)");
+  s.max_shift = p.positive("max_shift", s.max_shift);
+  if (s.max_shift > 0.5) p.fail("max_shift", "must be <= 0.5 (in units of spacing)");
+  s.free_surface = p.flag("free_surface", s.free_surface);
+  if (p.has("fields")) s.fields = p.names("fields");
+  return s;
 }
 
 NeighborSettings read_neighbors(const ParamReader& r) {
@@ -864,8 +886,8 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   for (const auto& o : options.overrides) overridden->insert(apply_override(root, file, o));
   const ParamReader r(root, file, "", overridden);
   r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
-                 "pressure", "collision", "neighbors", "stability", "materials", "bodies",
-                 "effects", "probes", "output", "limits", "tools"});
+                 "pressure", "collision", "shifting", "neighbors", "stability", "materials",
+                 "bodies", "effects", "probes", "output", "limits", "tools"});
   Scene scene;
   scene.file = file;
   scene.name = r.text("name", file);
@@ -884,6 +906,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   settings.time_step = read_time_step(r);
   settings.pressure = read_pressure(r);
   settings.collision = read_collision(r);
+  settings.shifting = read_shifting(r);
   settings.neighbors = read_neighbors(r);
   settings.stability = read_stability(r);
   scene.output = read_output(r, w.materials);

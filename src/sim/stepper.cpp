@@ -34,6 +34,7 @@ Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
       settings_(std::move(settings)),
       solver_(make_pressure_solver(settings_.pressure)),
       surface_(make_surface_detector(settings_.pressure, world_)),
+      shifting_(settings_.shifting),
       has_solids_(world_.count(ParticleKind::Solid) > 0),
       multiphase_(fluid_densities_differ(world_)),
       heaviest_fluid_(heaviest_fluid_density(world_)) {}
@@ -196,6 +197,7 @@ bool Stepper::advance(double dt, StepReport& report) {
 
   t0 = Clock::now();
   correct_with_pressure_gradient(dt);
+  shifting_.shift(world_, neighbors_);  // the lists reach re_max + skin > the gradient radius
   if (world_.domain.any_periodic()) {
     for (auto& x : p.position) world_.domain.wrap(x);
   }

@@ -3,7 +3,8 @@
 //   neighbours -> explicit terms (every listed effect) -> elastic solids in sub-steps
 //   -> temporary velocity and position
 //   -> particle collision -> temporary number density n* -> free surface (n* < beta n0)
-//   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r.
+//   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r
+//   -> particle shifting (optional).
 // A step that produces NaN/Inf or an exploding velocity is rolled back and retried with half the
 // time step; the rollback is reported as an event.
 #include <limits>
@@ -14,6 +15,7 @@
 
 #include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/particle_shifting.hpp"
 #include "mps_sim/pressure/ppe_system.hpp"
 #include "mps_sim/pressure/pressure_solver.hpp"
 #include "mps_sim/pressure/surface_detector.hpp"
@@ -29,6 +31,7 @@ struct StepperSettings {
   CollisionSettings collision;
   NeighborSettings neighbors;
   StabilitySettings stability;
+  ShiftingSettings shifting;
 };
 
 // Wall-clock seconds spent in each phase (accumulated by the stepper).
@@ -117,6 +120,7 @@ class Stepper {
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<SurfaceDetector> surface_;
   NeighborSearch neighbors_;
+  ParticleShifting shifting_;     // opt-in (scene key shifting), after the position correction
   std::vector<Vec3> built_at_;    // positions at the last neighbour build
   std::vector<Vec3> step_start_;  // positions at the start of this step (after any reorder)
   std::uint64_t built_layout_ = ~std::uint64_t{0};  // the particles' layout then (none yet)

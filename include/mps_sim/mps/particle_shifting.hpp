@@ -1,0 +1,66 @@
+#pragma once
+// Fickian particle shifting (Xu, Stansby & Laurence 2009; Lind, Xu, Stansby & Rogers 2012, JCP
+// 231: "Incompressible SPH for free-surface flows: a generalised diffusion-based algorithm"),
+// in the MPS form of the concentration gradient (Khayyer, Gotoh & Shimizu 2017; Duan et al.):
+//   grad C_i = d/n0 sum_j (C_i + C_j) r_ij / |r_ij|^2 w(r_ij),  C = 1,  r_ij = x_j - x_i,
+//   dr_i     = -A l0^2 grad C_i                                   (Lind et al. 2012, Eq. 19),
+// capped at max_shift l0. On a perfect lattice grad C = 0 (the sum is odd), so nothing moves; a
+// particle displaced by e towards its neighbours has grad C ~ 3 e / l0^2 (3D), so A = 0.1 moves
+// it back by about 0.3 e per step. Free surface (Lind et al. 2012, Sec. 3.3): a particle on the
+// surface, or with a surface neighbour, shifts only tangentially, dr <- (I - n n^T) dr with
+// n = grad C / |grad C|, so the surface neither swells nor peels.
+// The carried fields follow the particle by a first-order Taylor step (Lind et al. 2012,
+// Eq. 21): phi_i' = phi_i + dr_i . grad phi_i, with the renormalised gradient (the corrective
+// matrix of Khayyer & Gotoh 2011, exact for linear fields on any particle arrangement) over the
+// particle's own fluid's neighbours: the velocity and the listed scalar fields (the polymer
+// stress / log conformation).
+// Opt-in: the scene key `shifting` (default method none: nothing moves).
+#include <string>
+#include <vector>
+
+#include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/types.hpp"
+
+namespace mps {
+
+struct World;
+
+struct ShiftingSettings {
+  std::string method = "none";  // none | fickian
+  double coefficient = 0.1;     // A in dr = -A l0^2 grad C
+  double max_shift = 0.1;       // cap of |dr| per step, in l0
+  bool free_surface = true;     // tangential shift only on and next to the free surface
+  // Scalar fields corrected by the Taylor step (those the particles have; the velocity always).
+  std::vector<std::string> fields;
+  bool enabled() const { return method != "none"; }
+};
+
+class ParticleShifting {
+ public:
+  explicit ParticleShifting(ShiftingSettings settings) : settings_(std::move(settings)) {}
+
+  // Shifts the fluid particles and corrects their velocity and fields; uses the lists as they
+  // are (all pairs within the gradient radius) and the free-surface flags of this step.
+  void shift(World& world, const NeighborSearch& neighbors);
+
+  const ShiftingSettings& settings() const { return settings_; }
+  // This call's shifts (zero for particles that do not move), for tests and diagnostics.
+  const std::vector<Vec3>& last_shift() const { return shift_; }
+
+ private:
+  void compute_shifts(const World& world, const NeighborSearch& neighbors);
+  void compute_taylor_directions(const World& world, const NeighborSearch& neighbors);
+  // dphi_i = dr_i . grad phi_i = sum_j (phi_j - phi_i) w_ij (r_ij . v_i) / |r_ij|^2 (T: double
+  // or Vec3), over the neighbours of i's own fluid.
+  template <typename T>
+  void taylor_step(const World& world, const NeighborSearch& neighbors, std::vector<T>& phi,
+                   std::vector<T>& delta) const;
+
+  ShiftingSettings settings_;
+  std::vector<Vec3> shift_;           // dr_i
+  std::vector<Vec3> direction_;       // v_i = M_i^-1 dr_i, M_i = sum_j w r r^T / r^2 (renormalised)
+  std::vector<double> scalar_delta_;  // scratch: dr . grad phi
+  std::vector<Vec3> vector_delta_;    // scratch: (grad u) dr
+};
+
+}  // namespace mps
