@@ -56,10 +56,11 @@ void ParticleShifting::shift(World& world, const NeighborSearch& neighbors) {
   auto& p = world.particles;
   compute_shifts(world, neighbors);
   compute_taylor_directions(world, neighbors);
-  taylor_step(world, neighbors, p.velocity, vector_delta_);
+  carried_.clear();  // keeps its capacity: no allocation after the first step
   for (const auto& name : settings_.fields) {
-    if (p.has_field(name)) taylor_step(world, neighbors, p.scalar_field(name), scalar_delta_);
+    if (p.has_field(name)) carried_.push_back(&p.scalar_field(name));
   }
+  taylor_step(world, neighbors);
   const auto n = static_cast<Index>(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) p.position[i] += shift_[i];
@@ -126,18 +127,21 @@ void ParticleShifting::compute_taylor_directions(const World& world,
   }
 }
 
-// phi_i' = phi_i + dr_i . grad phi_i (Lind et al. 2012, Eq. 21), every gradient taken before
-// any particle or value changes.
-template <typename T>
-void ParticleShifting::taylor_step(const World& world, const NeighborSearch& neighbors,
-                                   std::vector<T>& phi, std::vector<T>& delta) const {
-  const auto& p = world.particles;
+// phi_i' = phi_i + dr_i . grad phi_i (Lind et al. 2012, Eq. 21) for the velocity and every
+// carried field in one pass over the neighbours: dr_i . grad phi_i = sum_j (phi_j - phi_i) c_ij,
+// c_ij = w_ij (r_ij . v_i) / |r_ij|^2. Every gradient is taken before any value changes.
+void ParticleShifting::taylor_step(World& world, const NeighborSearch& neighbors) {
+  auto& p = world.particles;
   const auto n = static_cast<Index>(p.size());
+  const auto k = carried_.size();
   const double re = world.re_gradient();
-  delta.resize(n);
+  vector_delta_.resize(n);
+  scalar_delta_.resize(n * k);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
-    T sum = phi[i] - phi[i];
+    Vec3 du = Vec3::Zero();
+    double* dphi = scalar_delta_.data() + static_cast<std::size_t>(i) * k;
+    for (std::size_t f = 0; f < k; ++f) dphi[f] = 0.0;
     const Vec3& v = direction_[i];
     if (v.squaredNorm() > 0.0) {
       for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
@@ -146,13 +150,19 @@ void ParticleShifting::taylor_step(const World& world, const NeighborSearch& nei
         const Vec3 r = world.domain.displacement(p.position[i], p.position[j]);
         const double r2 = r.squaredNorm();
         const double w = weight(std::sqrt(r2), re);
-        if (w > 0.0) sum += (phi[j] - phi[i]) * (w * r.dot(v) / r2);
+        if (w <= 0.0) continue;
+        const double c = w * r.dot(v) / r2;
+        du += (p.velocity[j] - p.velocity[i]) * c;
+        for (std::size_t f = 0; f < k; ++f) dphi[f] += ((*carried_[f])[j] - (*carried_[f])[i]) * c;
       }
     }
-    delta[i] = sum;
+    vector_delta_[i] = du;
   }
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) phi[i] += delta[i];
+  for (Index i = 0; i < n; ++i) {
+    p.velocity[i] += vector_delta_[i];
+    for (std::size_t f = 0; f < k; ++f) (*carried_[f])[i] += scalar_delta_[i * k + f];
+  }
 }
 
 }  // namespace mps

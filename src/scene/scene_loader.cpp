@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <sstream>
 #include <unordered_set>
@@ -348,7 +349,8 @@ struct BodySpec {
   bool hollow = false;
   double thickness = 0.0;
   Vec3 velocity = Vec3::Zero();
-  Vec3 lo, hi;  // lattice bounds to scan
+  double jitter = 0.0;  // random displacement of each particle, at most this (l0) per axis
+  Vec3 lo, hi;          // lattice bounds to scan
 };
 
 std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
@@ -595,11 +597,11 @@ std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube,
 }
 
 BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry) {
-  p.expect_keys({"name",      "material",   "shape",  "min",          "max",
-                 "center",    "radius",     "base",   "axis",         "length",
-                 "fill",      "thickness",  "layers", "dummy_layers", "open",
-                 "open_ends", "velocity",   "active", "file",         "label",
-                 "scale",     "voxel_size", "offset", "clip",         "position"});
+  p.expect_keys({"name",     "material",     "shape", "min",        "max",      "center",
+                 "radius",   "base",         "axis",  "length",     "fill",     "thickness",
+                 "layers",   "dummy_layers", "open",  "open_ends",  "velocity", "active",
+                 "file",     "label",        "scale", "voxel_size", "offset",   "clip",
+                 "position", "jitter"});
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -630,6 +632,10 @@ BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry
   if (b.wall_layers < 1) p.fail("layers", "must be >= 1");
   if (b.dummy_layers < 0) p.fail("dummy_layers", "must be >= 0");
   b.velocity = p.vector("velocity", d, Vec3::Zero());
+  b.jitter = p.number("jitter", 0.0);
+  if (b.jitter < 0.0 || b.jitter > 0.25)
+    p.fail("jitter", "must be in [0, 0.25] (units of spacing)");
+  if (b.jitter > 0.0 && b.wall) p.fail("jitter", "is for fluid and elastic bodies, not walls");
   b.shape->bounds(b.lo, b.hi);
   if (b.wall) {
     const double margin = (b.wall_layers + b.dummy_layers) * w.spacing;
@@ -649,6 +655,17 @@ struct LatticeHash {
     return std::hash<std::int64_t>()(k.i * 73856093LL ^ k.j * 19349663LL ^ k.k * 83492791LL);
   }
 };
+
+// A displacement of at most `jitter` l0 per axis, uniform, from the lattice point alone (the same
+// scene gives the same particles). It breaks the lattice's mirror symmetries: a box pulled apart
+// symmetrically has no particle on its middle plane, and none can ever cross it.
+Vec3 lattice_jitter(const LatticeKey& key, double jitter, int d) {
+  std::mt19937_64 rng(LatticeHash()(key) ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  Vec3 dx = Vec3::Zero();
+  for (int a = 0; a < d; ++a) dx[a] = u(rng);
+  return dx;
+}
 
 // Lattice points sit at (i + 1/2) l0, so a box [0, L] holds L / l0 particles per axis and its
 // walls start half a spacing outside. Points already taken by an earlier body are skipped.
@@ -685,6 +702,7 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
           if (b.hollow && sd < -b.thickness) continue;
         }
         if (!taken.insert({i, j, k}).second) continue;
+        if (b.jitter > 0.0) x += l0 * lattice_jitter({i, j, k}, b.jitter, d);
         const Index idx = w.particles.add(x, kind, b.material);
         w.particles.velocity[idx] = b.wall ? w.materials[b.material].wall_velocity : b.velocity;
         if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = std::abs(sd);

@@ -50,16 +50,14 @@ class ParticleShifting {
  private:
   void compute_shifts(const World& world, const NeighborSearch& neighbors);
   void compute_taylor_directions(const World& world, const NeighborSearch& neighbors);
-  // dphi_i = dr_i . grad phi_i = sum_j (phi_j - phi_i) w_ij (r_ij . v_i) / |r_ij|^2 (T: double
-  // or Vec3), over the neighbours of i's own fluid.
-  template <typename T>
-  void taylor_step(const World& world, const NeighborSearch& neighbors, std::vector<T>& phi,
-                   std::vector<T>& delta) const;
+  // The Taylor step of the velocity and the carried fields (one pass over the neighbours).
+  void taylor_step(World& world, const NeighborSearch& neighbors);
 
   ShiftingSettings settings_;
-  std::vector<Vec3> shift_;           // dr_i
-  std::vector<Vec3> direction_;       // v_i = M_i^-1 dr_i, M_i = sum_j w r r^T / r^2 (renormalised)
-  std::vector<double> scalar_delta_;  // scratch: dr . grad phi
+  std::vector<Vec3> shift_;      // dr_i
+  std::vector<Vec3> direction_;  // v_i = M_i^-1 dr_i, M_i = sum_j w r r^T / r^2 (renormalised)
+  std::vector<std::vector<double>*> carried_;  // this step's carried scalar fields
+  std::vector<double> scalar_delta_;  // scratch: dr . grad phi, particle-major (n x fields)
   std::vector<Vec3> vector_delta_;    // scratch: (grad u) dr
 };
 
