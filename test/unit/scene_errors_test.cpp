@@ -143,6 +143,19 @@ TEST(SceneErrors, ViscoelasticValues) {
                "bad.yaml:13: effects[0].artificial_stress", "must lie in [0, 1]");
 }
 
+TEST(SceneErrors, ShiftingAndJitterValues) {
+  expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001}\nshifting: {method: isotropic}"),
+               "bad.yaml:5: shifting.method", "expected none or fickian");
+  expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001}\nshifting: {coefficient: 0.9}"),
+               "bad.yaml:5: shifting.coefficient", "must be <= 0.5");
+  expect_error(with_line(9,
+                         "  - {name: water, material: water, shape: box, min: [0.0, 0.0], "
+                         "max: [0.3, 0.2], jitter: 0.5}"),
+               "bad.yaml:9: bodies[0].jitter", "must be in [0, 0.25]");
+  expect_error(with_line(11, "     fill: hollow, open: [+y], jitter: 0.1}"),
+               "bad.yaml:11: bodies[1].jitter", "not walls");
+}
+
 TEST(SceneErrors, SurfaceTensionValues) {
   expect_error(with_line(13, "  - {type: surface_tension}"), "bad.yaml:13: effects[0].coefficient",
                "missing required key");
