@@ -5,7 +5,7 @@ for each constitutive model and pulling speed.
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
     /usr/bin/python3 scripts/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
         [--models giesekus larson ptt] [--speeds 0.018 0.068 0.100 0.140 0.180]
-        [--max-stretch 0.04] [--docs] [--replot]
+        [--max-stretch 0.04] [--set KEY=VALUE ...] [--docs] [--replot]
 
 Each run is mps_run config/scenes/spinnability.yaml with the model and the grips' keyframes
 overridden: the grips separate at `speed` (each moves at speed / 2) for max-stretch / speed
@@ -16,6 +16,8 @@ Writes into DIR (default out/spinnability_table):
               wall_s, status
   table.md    the same as a Markdown table, with the chapter's Table 1 beside it
   table.png   stretch length at break against speed, one line per model (the chapter's dashed)
+--set passes further scene overrides to every run (mps_run --set), e.g. --set
+shifting.method=fickian bodies[0].jitter=0.02.
 --docs copies them to docs/spinnability_table.{csv,md,png}; --replot rewrites table.md and
 table.png from DIR/table.csv without running.
 The chapter's size is l0 = 1 mm (2,744 fluid particles); the default spacing is 1.4 mm (1,000
@@ -48,7 +50,7 @@ def run_one(model, speed, args):
             f"tools[0].trajectory[0].t={duration}",
             f"tools[0].trajectory[0].position=[{-x_end}, 0.0, 0.0]",
             f"tools[1].trajectory[0].t={duration}",
-            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"]
+            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"] + args.set
     cmd = [MPS_RUN, SCENE, "--out", out, "--quiet", "--no-frames", "--stop-after",
            "thread_broke:0.005"]
     for s in sets:
@@ -140,6 +142,8 @@ def main():
     ap.add_argument("--speeds", nargs="+", type=float,
                     default=[0.018, 0.068, 0.100, 0.140, 0.180])
     ap.add_argument("--max-stretch", type=float, default=0.04, help="m")
+    ap.add_argument("--set", nargs="+", default=[], metavar="KEY=VALUE",
+                    help="further scene overrides for every run")
     ap.add_argument("--docs", action="store_true")
     ap.add_argument("--replot", action="store_true")
     args = ap.parse_args()

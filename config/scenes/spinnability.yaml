@@ -45,6 +45,10 @@
 # time step); at l0 = 1 mm it narrows little and splits between its two middle particle layers
 # at 3.9 mm; the chapter's long Larson threads are not reproduced (the break is a fracture of the
 # particle lattice at a stretch ratio of about 2, before the models' nonlinear terms matter).
+# Particle shifting (shifting: {method: fickian, coefficient: 0.2}, with bodies[0].jitter: 0.02
+# to break the lattice's mirror symmetry) is not shipped: the block then necks to a thin thread
+# and lasts longer (6.5 mm at l0 = 1.4 mm, 11 mm at 1 mm), but the models still break together
+# (README, spinnability).
 # The model is Giesekus here; --set effects[1].model=larson or ptt.
 # No gravity: the thread's weight (~3 mN) is small against its elastic tension.
 name: spinnability
