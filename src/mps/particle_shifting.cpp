@@ -66,7 +66,7 @@ void ParticleShifting::shift(World& world, const NeighborSearch& neighbors) {
   for (Index i = 0; i < n; ++i) p.position[i] += shift_[i];
 }
 
-// dr_i = -A l0^2 grad C_i (Lind et al. 2012, Eq. 19), tangential on and next to the surface
+// dr_i = -A l0^2 grad C_i (Lind et al. 2012), tangential on and next to the surface
 // (dr <- (I - n n^T) dr), at most max_shift l0.
 void ParticleShifting::compute_shifts(const World& world, const NeighborSearch& neighbors) {
   const auto& p = world.particles;
@@ -127,7 +127,7 @@ void ParticleShifting::compute_taylor_directions(const World& world,
   }
 }
 
-// phi_i' = phi_i + dr_i . grad phi_i (Lind et al. 2012, Eq. 21) for the velocity and every
+// phi_i' = phi_i + dr_i . grad phi_i (Lind et al. 2012) for the velocity and every
 // carried field in one pass over the neighbours: dr_i . grad phi_i = sum_j (phi_j - phi_i) c_ij,
 // c_ij = w_ij (r_ij . v_i) / |r_ij|^2. Every gradient is taken before any value changes.
 void ParticleShifting::taylor_step(World& world, const NeighborSearch& neighbors) {

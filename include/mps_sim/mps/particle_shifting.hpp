@@ -1,16 +1,17 @@
 #pragma once
 // Fickian particle shifting (Xu, Stansby & Laurence 2009; Lind, Xu, Stansby & Rogers 2012, JCP
 // 231: "Incompressible SPH for free-surface flows: a generalised diffusion-based algorithm"),
-// in the MPS form of the concentration gradient (Khayyer, Gotoh & Shimizu 2017; Duan et al.):
+// with the concentration gradient in MPS form (Eq. 19 with C_i + C_j; cf. Khayyer, Gotoh &
+// Shimizu 2017 for particle shifting in MPS):
 //   grad C_i = d/n0 sum_j (C_i + C_j) r_ij / |r_ij|^2 w(r_ij),  C = 1,  r_ij = x_j - x_i,
-//   dr_i     = -A l0^2 grad C_i                                   (Lind et al. 2012, Eq. 19),
+//   dr_i     = -A l0^2 grad C_i                                   (Lind et al. 2012),
 // capped at max_shift l0. On a perfect lattice grad C = 0 (the sum is odd), so nothing moves; a
-// particle displaced by e towards its neighbours has grad C ~ 3 e / l0^2 (3D), so A = 0.1 moves
-// it back by about 0.3 e per step. Free surface (Lind et al. 2012, Sec. 3.3): a particle on the
-// surface, or with a surface neighbour, shifts only tangentially, dr <- (I - n n^T) dr with
-// n = grad C / |grad C|, so the surface neither swells nor peels.
-// The carried fields follow the particle by a first-order Taylor step (Lind et al. 2012,
-// Eq. 21): phi_i' = phi_i + dr_i . grad phi_i, with the renormalised gradient (the corrective
+// particle displaced by e from its lattice point has |grad C| of order e / l0^2 and moves back by
+// a fraction of e per step (A = 0.3 overshot: the spinnability scene blew up at 28 ms). Free
+// surface (Lind et al. 2012): a particle on the surface, or with a surface neighbour, shifts only
+// tangentially, dr <- (I - n n^T) dr with n = grad C / |grad C|, so the surface neither swells nor
+// peels. The carried fields follow the particle by a first-order Taylor step (Lind et al. 2012):
+// phi_i' = phi_i + dr_i . grad phi_i, with the renormalised gradient (the corrective
 // matrix of Khayyer & Gotoh 2011, exact for linear fields on any particle arrangement) over the
 // particle's own fluid's neighbours: the velocity and the listed scalar fields (the polymer
 // stress / log conformation).
