@@ -5,11 +5,13 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <sstream>
 #include <unordered_set>
 
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
@@ -167,6 +169,27 @@ CollisionSettings read_collision(const ParamReader& r) {
   c.restitution = p.number("restitution", c.restitution);
   if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
   return c;
+}
+
+// shifting: {method: none | fickian, coefficient: A, max_shift: l0, free_surface: true,
+// fields: [...]} (particle_shifting.hpp). The default fields are the polymer stress and its log
+// conformation, those a viscoelastic fluid carries.
+ShiftingSettings read_shifting(const ParamReader& r) {
+  ShiftingSettings s;
+  for (const char* f : ViscoelasticStress::kFields) s.fields.emplace_back(f);
+  for (const char* f : ViscoelasticStress::kLogFields) s.fields.emplace_back(f);
+  if (!r.has("shifting")) return s;
+  const ParamReader p = r.child("shifting");
+  p.expect_keys({"method", "coefficient", "max_shift", "free_surface", "fields"});
+  s.method = p.text("method", s.method);
+  if (s.method != "none" && s.method != "fickian") p.fail("method", "expected none or fickian");
+  s.coefficient = p.positive("coefficient", s.coefficient);
+  if (s.coefficient > 0.5) p.fail("coefficient", "must be <= 0.5 (larger overshoots the lattice)");
+  s.max_shift = p.positive("max_shift", s.max_shift);
+  if (s.max_shift > 0.5) p.fail("max_shift", "must be <= 0.5 (in units of spacing)");
+  s.free_surface = p.flag("free_surface", s.free_surface);
+  if (p.has("fields")) s.fields = p.names("fields");
+  return s;
 }
 
 NeighborSettings read_neighbors(const ParamReader& r) {
@@ -327,7 +350,8 @@ struct BodySpec {
   bool hollow = false;
   double thickness = 0.0;
   Vec3 velocity = Vec3::Zero();
-  Vec3 lo, hi;  // lattice bounds to scan
+  double jitter = 0.0;  // random displacement of each particle, at most this (l0) per axis
+  Vec3 lo, hi;          // lattice bounds to scan
 };
 
 std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
@@ -574,11 +598,11 @@ std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube,
 }
 
 BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry) {
-  p.expect_keys({"name",      "material",   "shape",  "min",          "max",
-                 "center",    "radius",     "base",   "axis",         "length",
-                 "fill",      "thickness",  "layers", "dummy_layers", "open",
-                 "open_ends", "velocity",   "active", "file",         "label",
-                 "scale",     "voxel_size", "offset", "clip",         "position"});
+  p.expect_keys({"name",     "material",     "shape", "min",        "max",      "center",
+                 "radius",   "base",         "axis",  "length",     "fill",     "thickness",
+                 "layers",   "dummy_layers", "open",  "open_ends",  "velocity", "active",
+                 "file",     "label",        "scale", "voxel_size", "offset",   "clip",
+                 "position", "jitter"});
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -609,6 +633,10 @@ BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry
   if (b.wall_layers < 1) p.fail("layers", "must be >= 1");
   if (b.dummy_layers < 0) p.fail("dummy_layers", "must be >= 0");
   b.velocity = p.vector("velocity", d, Vec3::Zero());
+  b.jitter = p.number("jitter", 0.0);
+  if (b.jitter < 0.0 || b.jitter > 0.25)
+    p.fail("jitter", "must be in [0, 0.25] (units of spacing)");
+  if (b.jitter > 0.0 && b.wall) p.fail("jitter", "is for fluid and elastic bodies, not walls");
   b.shape->bounds(b.lo, b.hi);
   if (b.wall) {
     const double margin = (b.wall_layers + b.dummy_layers) * w.spacing;
@@ -628,6 +656,17 @@ struct LatticeHash {
     return std::hash<std::int64_t>()(k.i * 73856093LL ^ k.j * 19349663LL ^ k.k * 83492791LL);
   }
 };
+
+// A displacement of at most `jitter` l0 per axis, uniform, from the lattice point alone (the same
+// scene gives the same particles). It breaks the lattice's mirror symmetries: a box pulled apart
+// symmetrically has no particle on its middle plane, and none can ever cross it.
+Vec3 lattice_jitter(const LatticeKey& key, double jitter, int d) {
+  std::mt19937_64 rng(LatticeHash()(key) ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  Vec3 dx = Vec3::Zero();
+  for (int a = 0; a < d; ++a) dx[a] = u(rng);
+  return dx;
+}
 
 // Lattice points sit at (i + 1/2) l0, so a box [0, L] holds L / l0 particles per axis and its
 // walls start half a spacing outside. Points already taken by an earlier body are skipped.
@@ -664,6 +703,7 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
           if (b.hollow && sd < -b.thickness) continue;
         }
         if (!taken.insert({i, j, k}).second) continue;
+        if (b.jitter > 0.0) x += l0 * lattice_jitter({i, j, k}, b.jitter, d);
         const Index idx = w.particles.add(x, kind, b.material);
         w.particles.velocity[idx] = b.wall ? w.materials[b.material].wall_velocity : b.velocity;
         if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = std::abs(sd);
@@ -865,8 +905,8 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   for (const auto& o : options.overrides) overridden->insert(apply_override(root, file, o));
   const ParamReader r(root, file, "", overridden);
   r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
-                 "pressure", "collision", "neighbors", "stability", "materials", "bodies",
-                 "effects", "probes", "output", "limits", "tools"});
+                 "pressure", "collision", "shifting", "neighbors", "stability", "materials",
+                 "bodies", "effects", "probes", "output", "limits", "tools"});
   Scene scene;
   scene.file = file;
   scene.name = r.text("name", file);
@@ -885,6 +925,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   settings.time_step = read_time_step(r);
   settings.pressure = read_pressure(r);
   settings.collision = read_collision(r);
+  settings.shifting = read_shifting(r);
   settings.neighbors = read_neighbors(r);
   settings.stability = read_stability(r);
   scene.output = read_output(r, w.materials);
