@@ -193,6 +193,8 @@ void SurfaceTension::add_acceleration(const EffectContext& ctx, std::vector<Vec3
   const auto& curvature = p.scalar_field(kCurvature);
   auto& surface_pressure = p.scalar_field(kSurfacePressure);
   const auto& capillary = p.scalar_field(kCapillaryPressure);
+  const std::vector<double>* polymer_surface =
+      p.has_field(kPolymerSurfacePressure) ? &p.scalar_field(kPolymerSurfacePressure) : nullptr;
   const auto n = static_cast<Index>(p.size());
   const double gamma = settings_.coefficient;
   const int d = ctx.world.dimension();
@@ -203,7 +205,9 @@ void SurfaceTension::add_acceleration(const EffectContext& ctx, std::vector<Vec3
     // sees no surface around it (an interior particle in a sparse moment) keeps its pressure.
     const bool liquid = is_liquid(p, i);
     if (curvature[i] == 0.0) {
-      surface_pressure[i] = p.kind[i] == ParticleKind::Fluid ? capillary[i] : 0.0;
+      // capillary[i] holds the polymer's surface pressure too (if any): only Laplace's part here.
+      const double polymer = polymer_surface != nullptr ? (*polymer_surface)[i] : 0.0;
+      surface_pressure[i] = p.kind[i] == ParticleKind::Fluid ? capillary[i] - polymer : 0.0;
       continue;
     }
     surface_pressure[i] = liquid ? gamma * interface_curvature(curvature[i], d) : 0.0;

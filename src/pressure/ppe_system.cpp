@@ -41,10 +41,10 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
 
   // Column k of A is particle part[k]; its non-zeros are itself and its in-system neighbours
   // within the Laplacian radius. Neighbours on the free surface (p = 0) enter the diagonal only;
-  // their capillary pressure (the field kSurfacePressure, if any) the capillary system's b.
+  // their prescribed pressure (Laplace's and the polymer's n.tau.n, the fields kSurfacePressure
+  // and kPolymerSurfacePressure, if any) the capillary system's b.
   // The compressed column storage is written directly: one thread per column, rows sorted.
-  const std::vector<double>* surface_pressure =
-      p.has_field(kSurfacePressure) ? &p.scalar_field(kSurfacePressure) : nullptr;
+  const PrescribedSurfacePressure surface_pressure(p);
   const std::vector<double>* capillary =
       p.has_field(kCapillaryPressure) ? &p.scalar_field(kCapillaryPressure) : nullptr;
   auto& A = system.A;
@@ -73,8 +73,8 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   double* value = A.valuePtr();
   system.b.resize(m);
   system.p.resize(m);
-  system.b_capillary.resize(surface_pressure != nullptr ? m : 0);
-  system.p_capillary.resize(surface_pressure != nullptr ? m : 0);
+  system.b_capillary.resize(surface_pressure.any() ? m : 0);
+  system.p_capillary.resize(surface_pressure.any() ? m : 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index k = 0; k < m; ++k) {
     const Index i = part[k];
@@ -93,8 +93,8 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
       if (row[j] >= 0) {
         inner[pos] = row[j];
         value[pos++] = -c;
-      } else if (surface_pressure != nullptr) {
-        surface_term += c * (*surface_pressure)[j];
+      } else if (surface_pressure.any()) {
+        surface_term += c * surface_pressure(j);
       }
     }
     inner[diag_pos] = k;
@@ -114,7 +114,7 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     }
     system.b[k] = gamma * inv_dt2 * (p.number_density[i] - n0) / n0;
     if (mixed) system.b[k] -= ops.divergence(i, p.velocity) / dt;
-    if (surface_pressure != nullptr) {
+    if (surface_pressure.any()) {
       system.b_capillary[k] = surface_term;
       system.p_capillary[k] = capillary != nullptr ? (*capillary)[i] : 0.0;
     }

@@ -375,7 +375,8 @@ void Stepper::solve_pressure(double dt, StepReport& report) {
   report.phase.ppe_solve += seconds_since(t0);
 }
 
-// The capillary pressure: the same operator, no source, the Laplace pressure on the surface. It
+// The capillary pressure: the same operator, no source, the Laplace pressure on the surface (and
+// the polymer's n.tau.n, viscoelasticity surface_traction: pressure). It
 // is kept apart from the pressure of Fig. 2 because the two enter the pressure force
 // differently (see correct_with_pressure_gradient); particles.pressure gets their sum. The
 // clamp of negative pressures (no tension) holds the pressure of Fig. 2 at >= 0, except next to
@@ -389,14 +390,14 @@ void Stepper::solve_capillary_pressure(StepReport& report) {
   const SolveReport solved = solver_->solve(ppe_.A, ppe_.b_capillary, ppe_.p_capillary);
   report.solver_iterations += solved.iterations;
   report.solver_converged = report.solver_converged && solved.converged;
-  const auto& surface = p.scalar_field(kSurfacePressure);
+  const PrescribedSurfacePressure surface(p);
   auto& capillary = p.scalar_field(kCapillaryPressure);
   const bool clamp = settings_.pressure.clamp_negative;
   dynamic_pressure_.resize(n);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Index r = ppe_.row_of_particle[i];
-    capillary[i] = r >= 0 ? ppe_.p_capillary[r] : p.on_surface[i] ? surface[i] : 0.0;
+    capillary[i] = r >= 0 ? ppe_.p_capillary[r] : p.on_surface[i] ? surface(i) : 0.0;
     double dynamic = p.pressure[i];
     if (clamp) dynamic = std::max(dynamic, next_to_other_fluid(i) ? -capillary[i] : 0.0);
     dynamic_pressure_[i] = dynamic;

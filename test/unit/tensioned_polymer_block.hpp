@@ -16,8 +16,10 @@ namespace mps::test {
 inline constexpr double kL0 = 0.001, kT = 200.0, kRho = 1000.0;
 inline constexpr double kWidth = 0.03, kHeight = 0.01;
 
-// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: true").
-inline Scene tensioned_polymer_block(const std::string& options) {
+// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: true"),
+// `scene_keys` more top-level lines of the scene ("pressure: {compressibility: 0.0}").
+inline Scene tensioned_polymer_block(const std::string& options,
+                                     const std::string& scene_keys = "") {
   return load_scene_text(R"(
 name: polymer_block
 dimension: 2
@@ -29,7 +31,7 @@ bodies:
   - {name: block, material: polymer, shape: box, min: [0.0, 0.0], max: [0.03, 0.01]}
 effects:
   - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, polymer_viscosity: 10.0, )" +
-                             options + "}\n",
+                             options + "}\n" + scene_keys + "\n",
                          "polymer_block", EffectRegistry::builtin());
 }
 

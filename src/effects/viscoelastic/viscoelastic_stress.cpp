@@ -48,16 +48,23 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   if (!(artificial >= 0.0 && artificial <= 1.0)) {
     params.fail("artificial_stress", "must lie in [0, 1] (Monaghan's eps; 0.2-0.3 is usual)");
   }
+  const std::string traction = params.text("surface_traction", "false");
+  if (traction != "false" && traction != "true" && traction != "pressure") {
+    params.fail("surface_traction", "expected false, true or pressure (got '" + traction + "')");
+  }
   std::vector<char> carries = listed_fluids(params, world, "materials");
   return std::make_unique<ViscoelasticStress>(
       world, std::move(m), std::move(carries),
       formulation == "stress" ? Formulation::Stress : Formulation::LogConformation,
-      params.flag("surface_traction", false), artificial);
+      traction == "true"       ? SurfaceTraction::Symmetric
+      : traction == "pressure" ? SurfaceTraction::Pressure
+                               : SurfaceTraction::None,
+      artificial);
 }
 
 ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
                                        std::vector<char> carries_stress, Formulation formulation,
-                                       bool surface_traction, double artificial_stress)
+                                       SurfaceTraction surface_traction, double artificial_stress)
     : model_(std::move(model)),
       formulation_(formulation),
       surface_traction_(surface_traction),
@@ -66,6 +73,11 @@ ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<Constitutiv
   for (const char* f : kFields) world.particles.add_scalar_field(f, 0.0);
   if (formulation_ == Formulation::LogConformation) {
     for (const char* f : kLogFields) world.particles.add_scalar_field(f, 0.0);  // c = I
+  }
+  if (surface_traction_ == SurfaceTraction::Pressure) {
+    auto& p = world.particles;
+    p.add_scalar_field(kPolymerSurfacePressure, 0.0);
+    if (!p.has_field(kCapillaryPressure)) p.add_scalar_field(kCapillaryPressure, 0.0);
   }
 }
 
@@ -101,23 +113,32 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   load_state(p, f, f_psi);
   const bool artificial = artificial_stress_ > 0.0;
   const double w_l0 = weight(w.spacing, re);  // f_ij = w(r_ij) / w(l0) of the artificial stress
+  const bool symmetric = surface_traction_ == SurfaceTraction::Symmetric;
+  const bool pressure = surface_traction_ == SurfaceTraction::Pressure;
+  std::vector<double>* surface_pressure =
+      pressure ? &p.scalar_field(kPolymerSurfacePressure) : nullptr;
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
-    if (!carries(p, i)) continue;
+    if (!carries(p, i)) {
+      if (pressure) (*surface_pressure)[i] = 0.0;
+      continue;
+    }
     Mat3 grad_u = Mat3::Zero();    // L_ab = d u_a / d x_b (Eq. 38)
     Vec3 div = Vec3::Zero();       // (div tau)_a = d tau_ab / d x_b (Eq. 32)
     Vec3 occupied = Vec3::Zero();  // sum_j e_ij over every particle: -n delta at a free surface
+    double bound = 0.0;            // sum_j |e_ij| >= |occupied|
     for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
       const Index j = *jp;
       const bool dummy = p.kind[j] == ParticleKind::Dummy;
-      if (dummy && !surface_traction_) continue;
+      if (dummy && surface_traction_ == SurfaceTraction::None) continue;
       const Vec3 r = w.domain.displacement(p.position[i], p.position[j]);
       const double r2 = r.squaredNorm();
       const double wij = weight(std::sqrt(r2), re);
       if (wij <= 0.0) continue;
       const Vec3 e = (wij / r2) * r;
       occupied += e;
+      bound += wij / std::sqrt(r2);
       if (dummy) continue;
       grad_u += (p.velocity[j] - p.velocity[i]) * e.transpose();
       if (!carries(p, j)) continue;
@@ -127,7 +148,8 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
         div += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
       }
     }
-    if (surface_traction_) div += 2.0 * tau_[i] * occupied;  // = sum_j (tau_i + tau_j) e_ij
+    if (symmetric) div += 2.0 * tau_[i] * occupied;  // = sum_j (tau_i + tau_j) e_ij
+    if (pressure) (*surface_pressure)[i] = normal_stress(i, occupied, bound, w.dimension());
     grad_u *= coef;
     if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
     acc[i] += coef * div / w.materials[p.material[i]].density;
@@ -171,6 +193,16 @@ void ViscoelasticStress::load_state(const Particles& p, const Fields& tau, const
       }
     }
   }
+}
+
+// The normal part of (-p I + tau).n = 0 on a free surface: p = n.tau.n with the outward normal
+// n = s / |s| (s points away from the neighbours); tr(tau) / d where n is undefined.
+double ViscoelasticStress::normal_stress(Index i, const Vec3& s, double bound, int d) const {
+  constexpr double kDefinedShare = 0.1;  // of the bound sum_j |e_ij|
+  const double length = s.norm();
+  if (!(length > kDefinedShare * bound)) return tau_[i].topLeftCorner(d, d).trace() / d;
+  const Vec3 n = s / length;
+  return n.dot(tau_[i] * n);
 }
 
 void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {

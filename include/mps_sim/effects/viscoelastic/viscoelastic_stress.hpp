@@ -28,6 +28,15 @@
 // jump that the empty side, which has no particles, would contribute: the end of a block in
 // tension T is pulled inward by T per area (unit_viscoelastic_surface_traction; with factor 1:
 // T / 2). A particle at the end of a stretched thread is pulled back along it.
+// surface_traction: pressure keeps the difference form and holds each free-surface particle's
+// pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if surface tension is on): the
+// normal part of the traction-free condition (-p I + tau).n = -gamma kappa n, n the outward
+// normal, set on the surface the way the Laplace pressure is (the field kPolymerSurfacePressure,
+// which the pressure equation adds to kSurfacePressure; the Stepper's capillary pressure carries
+// it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour (dummies
+// too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
+// undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
+// included, and the tangential part of the condition is left to the difference form (no jump).
 // artificial_stress: eps (default 0: none). The symmetric form attracts two particles that a
 // tensile stress pulls apart the more, the closer they are (its pair force grows with the weight):
 // the tensile instability of particle methods (Swegle et al. 1995). In the spinnability scene's
@@ -58,10 +67,14 @@ class ViscoelasticStress : public Effect {
   static constexpr const char* kLogFields[6] = {"psi_xx", "psi_yy", "psi_zz",
                                                 "psi_xy", "psi_xz", "psi_yz"};
   enum class Formulation { Stress, LogConformation };
+  // The free surface: none (difference form), symmetric (surface_traction: true), or the
+  // pressure n.tau.n held on it (surface_traction: pressure).
+  enum class SurfaceTraction { None, Symmetric, Pressure };
 
   ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
                      std::vector<char> carries_stress, Formulation formulation,
-                     bool surface_traction = false, double artificial_stress = 0.0);
+                     SurfaceTraction surface_traction = SurfaceTraction::None,
+                     double artificial_stress = 0.0);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscoelasticity"; }
@@ -82,12 +95,15 @@ class ViscoelasticStress : public Effect {
 
   // tau_i at the start of the step; psi_i too in the log-conformation formulation.
   void load_state(const Particles& p, const Fields& tau, const Fields& psi);
+  // n.tau.n at particle i with s = sum_j (x_i - x_j) w_ij / r_ij^2 and the bound sum_j w_ij / r_ij
+  // of |s| (surface_traction: pressure), in d dimensions.
+  double normal_stress(Index i, const Vec3& s, double bound, int d) const;
   // Advances the state of particle i (from tau_[i] or psi_[i]) over dt under grad_u.
   void advance(Index i, const Mat3& grad_u, double dt);
 
   std::unique_ptr<ConstitutiveModel> model_;
   Formulation formulation_;
-  bool surface_traction_;               // the empty space beyond a free surface carries tau = 0
+  SurfaceTraction surface_traction_;    // what the empty space beyond a free surface carries
   double artificial_stress_;            // Monaghan's eps (0: none)
   std::vector<char> carries_;           // per material
   std::vector<Mat3> tau_, psi_, next_;  // scratch; next_ is tau or psi after the step
