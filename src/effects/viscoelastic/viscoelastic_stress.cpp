@@ -205,10 +205,21 @@ double ViscoelasticStress::normal_stress(Index i, const Vec3& s, double bound, i
   return n.dot(tau_[i] * n);
 }
 
+// RK4 sub-steps h with |L| h <= 0.5: one step of a fluid time step is accurate only while the
+// strain per step is small, and two particles that nearly meet (the thinnest part of a breaking
+// thread) give |L| dt of 10 and more, where the single step's psi came out NaN (measured on the
+// spinnability scene, surface_traction: pressure: |L| = 6.3e4 1/s, dt = 2.6e-4 s).
 void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {
-  next_[i] = formulation_ == Formulation::LogConformation
-                 ? rk4_log_step(*model_, psi_[i], grad_u, dt)
-                 : rk4_step(*model_, tau_[i], grad_u, dt);
+  constexpr double kStrainPerSubstep = 0.5;
+  const int substeps = static_cast<int>(
+      std::min(1024.0, std::max(1.0, std::ceil(grad_u.norm() * dt / kStrainPerSubstep))));
+  const double h = dt / substeps;
+  const bool log = formulation_ == Formulation::LogConformation;
+  Mat3 state = log ? psi_[i] : tau_[i];
+  for (int s = 0; s < substeps; ++s) {
+    state = log ? rk4_log_step(*model_, state, grad_u, h) : rk4_step(*model_, state, grad_u, h);
+  }
+  next_[i] = state;
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
