@@ -141,6 +141,10 @@ TEST(SceneErrors, ViscoelasticValues) {
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, artificial_stress: 2.0}"),
                "bad.yaml:13: effects[0].artificial_stress", "must lie in [0, 1]");
+  expect_error(with_line(13,
+                         "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
+                         "polymer_viscosity: 1.0, surface_traction: yes_please}"),
+               "bad.yaml:13: effects[0].surface_traction", "expected false, true or pressure");
 }
 
 TEST(SceneErrors, ShiftingAndJitterValues) {

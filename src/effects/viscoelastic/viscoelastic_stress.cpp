@@ -219,7 +219,9 @@ void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {
   for (int s = 0; s < substeps; ++s) {
     state = log ? rk4_log_step(*model_, state, grad_u, h) : rk4_step(*model_, state, grad_u, h);
   }
-  next_[i] = state;
+  // A step that still comes out NaN or infinite (measured: a particle of the breaking thread,
+  // surface_traction: pressure, 0.30 s into the 0.1 m/s pull, Giesekus) keeps the state it had.
+  next_[i] = state.allFinite() ? state : (log ? psi_[i] : tau_[i]);
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
