@@ -48,7 +48,10 @@
 # Particle shifting (shifting: {method: fickian, coefficient: 0.2}, with bodies[0].jitter: 0.02
 # to break the lattice's mirror symmetry) is not shipped: the block then necks to a thin thread
 # and lasts longer (6.5 mm at l0 = 1.4 mm, 11 mm at 1 mm), but the models still break together
-# (README, spinnability).
+# (README, spinnability). The traction-free surface by pressure (viscoelasticity
+# surface_traction: pressure, p = n.tau.n on the free surface) with the shifting lets the
+# polymer lengthen the thread (28-31 mm at l0 = 1.4 mm, Newtonian 15.6 mm) but Giesekus still
+# stretches 7-10 % farther than Larson, and the slow pull (0.018 m/s) blows up: not shipped.
 # The model is Giesekus here; --set effects[1].model=larson or ptt.
 # No gravity: the thread's weight (~3 mN) is small against its elastic tension.
 name: spinnability
