@@ -220,8 +220,8 @@ void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {
     state = log ? rk4_log_step(*model_, state, grad_u, h) : rk4_step(*model_, state, grad_u, h);
   }
   // No guard against a non-finite result: a NaN stress makes a NaN acceleration, which the
-  // Stepper's checks catch and roll back with a smaller step (a guard that kept the old state
-  // was tried and dropped: it hid the blow-up of a breaking thread instead of reporting it).
+  // Stepper's checks catch and report (a guard that kept the old state was tried and dropped:
+  // it hid the blow-up of a breaking thread).
   next_[i] = state;
 }
 
