@@ -19,6 +19,21 @@ bool same_fluid(const Particles& p, Index i, Index j) {
   return moves_freely(p.kind[j]) && p.material[j] == p.material[i];
 }
 
+// Calls f(j, r_ij, |r_ij|^2, w(r_ij)) for every neighbour j of i's fluid within re.
+template <typename F>
+void for_each_same_fluid_neighbor(const World& world, const NeighborSearch& nb, Index i, double re,
+                                  F&& f) {
+  const auto& p = world.particles;
+  for (const Index* jp = nb.begin(i); jp != nb.end(i); ++jp) {
+    const Index j = *jp;
+    if (!same_fluid(p, i, j)) continue;
+    const Vec3 r = world.domain.displacement(p.position[i], p.position[j]);
+    const double r2 = r.squaredNorm();
+    const double w = weight(std::sqrt(r2), re);
+    if (w > 0.0) f(j, r, r2, w);
+  }
+}
+
 // The particle is on the free surface or has a surface neighbour of its fluid within re.
 bool near_surface(const World& world, const NeighborSearch& nb, Index i, double re) {
   const auto& p = world.particles;
@@ -110,14 +125,9 @@ void ParticleShifting::compute_taylor_directions(const World& world,
     direction_[i].setZero();
     if (shift_[i].squaredNorm() == 0.0) continue;
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-      const Index j = *jp;
-      if (!same_fluid(p, i, j)) continue;
-      const Vec3 r = world.domain.displacement(p.position[i], p.position[j]);
-      const double r2 = r.squaredNorm();
-      const double w = weight(std::sqrt(r2), re);
-      if (w > 0.0) m += w / r2 * r * r.transpose();
-    }
+    for_each_same_fluid_neighbor(
+        world, neighbors, i, re,
+        [&](Index, const Vec3& r, double r2, double w) { m += w / r2 * r * r.transpose(); });
     if (d == 2) m(2, 2) = 0.5 * m.trace();  // 2D: z plays no part (r_z = 0)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
     eig.computeDirect(m, Eigen::EigenvaluesOnly);
@@ -144,17 +154,13 @@ void ParticleShifting::taylor_step(World& world, const NeighborSearch& neighbors
     for (std::size_t f = 0; f < k; ++f) dphi[f] = 0.0;
     const Vec3& v = direction_[i];
     if (v.squaredNorm() > 0.0) {
-      for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-        const Index j = *jp;
-        if (!same_fluid(p, i, j)) continue;
-        const Vec3 r = world.domain.displacement(p.position[i], p.position[j]);
-        const double r2 = r.squaredNorm();
-        const double w = weight(std::sqrt(r2), re);
-        if (w <= 0.0) continue;
-        const double c = w * r.dot(v) / r2;
-        du += (p.velocity[j] - p.velocity[i]) * c;
-        for (std::size_t f = 0; f < k; ++f) dphi[f] += ((*carried_[f])[j] - (*carried_[f])[i]) * c;
-      }
+      for_each_same_fluid_neighbor(world, neighbors, i, re,
+                                   [&](Index j, const Vec3& r, double r2, double w) {
+                                     const double c = w * r.dot(v) / r2;
+                                     du += (p.velocity[j] - p.velocity[i]) * c;
+                                     for (std::size_t f = 0; f < k; ++f)
+                                       dphi[f] += ((*carried_[f])[j] - (*carried_[f])[i]) * c;
+                                   });
     }
     vector_delta_[i] = du;
   }
