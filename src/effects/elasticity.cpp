@@ -281,7 +281,7 @@ void Elasticity::update_deformation(World& world, bool outputs) {
   auto& p = world.particles;
   const int d = world.dimension();
   const double re = world.re_gradient();
-  // The output fields only at the last sub-step (their lookup by name builds a string).
+  // The output fields (von Mises stress, strain, damage) are written at the last sub-step only.
   std::vector<double>* const von_mises = outputs ? &p.scalar_field(kVonMises) : nullptr;
   std::vector<double>* const strain = outputs ? &p.scalar_field(kStrain) : nullptr;
   std::vector<double>* const damage = outputs ? &p.scalar_field(kDamage) : nullptr;

@@ -46,6 +46,17 @@ void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
   }
 }
 
+namespace {
+// v = n copies of value. std::vector::assign reallocates to exactly n whenever n exceeds the
+// capacity, so a grid that grows by a few cells at each rebuild (a spreading flow, grips pulled
+// apart) would allocate at each; resize grows the storage geometrically.
+template <typename T>
+void assign_growing(std::vector<T>& v, std::size_t n, T value) {
+  v.resize(n);
+  std::fill(v.begin(), v.end(), value);
+}
+}  // namespace
+
 void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
   if (radius <= 0.0) throw std::invalid_argument("NeighborSearch: radius must be positive");
   domain_ = &domain;
@@ -83,7 +94,7 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
 
   // Counting sort of particles by cell.
   particle_cell_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
+  assign_growing(cell_start_, ncell + 1, Index{0});
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) particle_cell_[i] = cell_of(position[i]);
   for (Index i = 0; i < n; ++i) ++cell_start_[particle_cell_[i] + 1];
@@ -91,13 +102,14 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
   cell_order_.resize(n);
   {
     std::vector<Index>& fill = counts_;
-    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+    fill.resize(ncell);
+    std::copy(cell_start_.begin(), cell_start_.end() - 1, fill.begin());
     for (Index i = 0; i < n; ++i) cell_order_[fill[particle_cell_[i]]++] = i;
   }
 
   // One pass: each thread searches a contiguous range of particles into its own buffer, then the
   // buffers are concatenated in particle order (no second search for counting).
-  counts_.assign(n, 0);
+  assign_growing(counts_, static_cast<std::size_t>(n), Index{0});
   offsets_.resize(n + 1);
   const double r2 = radius * radius;
 #pragma omp parallel

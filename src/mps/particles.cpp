@@ -71,28 +71,30 @@ std::vector<Vec3>& Particles::add_vector_field(const std::string& name, const Ve
   return f;
 }
 
-std::vector<double>& Particles::scalar_field(const std::string& name) {
+std::vector<double>& Particles::scalar_field(std::string_view name) {
   const auto it = scalars_.find(name);
-  if (it == scalars_.end()) throw std::out_of_range("no particle field '" + name + "'");
+  if (it == scalars_.end())
+    throw std::out_of_range("no particle field '" + std::string(name) + "'");
   return it->second;
 }
 
-std::vector<Vec3>& Particles::vector_field(const std::string& name) {
+std::vector<Vec3>& Particles::vector_field(std::string_view name) {
   const auto it = vectors_.find(name);
-  if (it == vectors_.end()) throw std::out_of_range("no particle field '" + name + "'");
+  if (it == vectors_.end())
+    throw std::out_of_range("no particle field '" + std::string(name) + "'");
   return it->second;
 }
 
-const std::vector<double>& Particles::scalar_field(const std::string& name) const {
+const std::vector<double>& Particles::scalar_field(std::string_view name) const {
   return const_cast<Particles*>(this)->scalar_field(name);
 }
 
-const std::vector<Vec3>& Particles::vector_field(const std::string& name) const {
+const std::vector<Vec3>& Particles::vector_field(std::string_view name) const {
   return const_cast<Particles*>(this)->vector_field(name);
 }
 
-bool Particles::has_field(const std::string& name) const {
-  return scalars_.count(name) > 0 || vectors_.count(name) > 0;
+bool Particles::has_field(std::string_view name) const {
+  return scalars_.find(name) != scalars_.end() || vectors_.find(name) != vectors_.end();
 }
 
 namespace {

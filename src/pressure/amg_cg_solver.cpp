@@ -58,7 +58,7 @@ class HypreMatrix {
   ~HypreMatrix() { reset(); }
 
   // A is symmetric: its compressed columns are its rows.
-  void assign(const Eigen::SparseMatrix<double>& A, const std::vector<HYPRE_Int>& rows) {
+  void assign(const SparseMatrixView& A, const std::vector<HYPRE_Int>& rows) {
     reset();
     const auto n = static_cast<HYPRE_Int>(A.rows());
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij_);
@@ -95,7 +95,7 @@ class HypreVector {
   HypreVector& operator=(const HypreVector&) = delete;
   ~HypreVector() { reset(); }
 
-  void assign(const Eigen::VectorXd& v, const std::vector<HYPRE_Int>& rows) {
+  void assign(const ConstVectorView& v, const std::vector<HYPRE_Int>& rows) {
     reset();
     const auto n = static_cast<HYPRE_Int>(v.size());
     HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &ij_);
@@ -105,7 +105,7 @@ class HypreVector {
     HYPRE_IJVectorAssemble(ij_);
     HYPRE_IJVectorGetObject(ij_, reinterpret_cast<void**>(&par_));
   }
-  void copy_to(Eigen::VectorXd& v, const std::vector<HYPRE_Int>& rows) const {
+  void copy_to(VectorView v, const std::vector<HYPRE_Int>& rows) const {
     HYPRE_IJVectorGetValues(ij_, static_cast<HYPRE_Int>(v.size()), rows.data(), v.data());
   }
   HYPRE_ParVector par() const { return par_; }
@@ -135,13 +135,11 @@ class AmgCgSolver : public PressureSolver {
 
   std::string name() const override { return "cg/amg"; }
 
-  SolveReport solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                    Eigen::VectorXd& p) override {
+  SolveReport solve(const SparseMatrixView& A, const ConstVectorView& b, VectorView p) override {
     SolveReport report;
     if (A.rows() == 0) return report;
     if (!A.isCompressed()) throw std::logic_error("cg/amg: the PPE matrix must be compressed");
     HypreRuntime::ensure();  // at the first solve: loading a scene never starts MPI
-    if (p.size() != b.size()) p.setZero(b.size());
     const double b_norm = b.norm();
     if (b_norm == 0.0) {
       p.setZero();

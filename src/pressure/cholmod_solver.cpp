@@ -8,8 +8,8 @@
 namespace mps {
 
 namespace {
-double relative_residual(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                         const Eigen::VectorXd& p) {
+double relative_residual(const SparseMatrixView& A, const ConstVectorView& b,
+                         const ConstVectorView& p) {
   const double nb = b.norm();
   return nb > 0.0 ? (b - A * p).norm() / nb : (A * p).norm();
 }
@@ -18,11 +18,12 @@ double relative_residual(const Eigen::SparseMatrix<double>& A, const Eigen::Vect
 class CholmodSolver : public PressureSolver {
  public:
   std::string name() const override { return "cholmod"; }
-  SolveReport solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                    Eigen::VectorXd& p) override {
+  SolveReport solve(const SparseMatrixView& A, const ConstVectorView& b, VectorView p) override {
     SolveReport report;
     if (A.rows() == 0) return report;
-    llt_.compute(A);  // the pattern changes every step: analyse and factorise each time
+    // The pattern changes every step: analyse and factorise each time (CHOLMOD's factor is new
+    // storage anyway, so the copy into Eigen's own matrix type costs little beside it).
+    llt_.compute(Eigen::SparseMatrix<double>(A));
     if (llt_.info() != Eigen::Success) {
       report.converged = false;
       return report;

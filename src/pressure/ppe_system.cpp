@@ -47,8 +47,6 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   const PrescribedSurfacePressure surface_pressure(p);
   const std::vector<double>* capillary =
       p.has_field(kCapillaryPressure) ? &p.scalar_field(kCapillaryPressure) : nullptr;
-  auto& A = system.A;
-  A.resize(m, m);
   auto in_system_neighbor = [&](Index i, Index j, double& w) {
     if (!in_pressure_equation(p.kind[j])) return false;
     w = weight(world.domain.displacement(p.position[i], p.position[j]).norm(), re);
@@ -67,14 +65,14 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     system.column_start[k + 1] = c;
   }
   for (Index k = 0; k < m; ++k) system.column_start[k + 1] += system.column_start[k];
-  A.resizeNonZeros(system.column_start[m]);
-  std::copy(system.column_start.begin(), system.column_start.end(), A.outerIndexPtr());
-  int* inner = A.innerIndexPtr();
-  double* value = A.valuePtr();
-  system.b.resize(m);
-  system.p.resize(m);
-  system.b_capillary.resize(surface_pressure.any() ? m : 0);
-  system.p_capillary.resize(surface_pressure.any() ? m : 0);
+  system.row_index.resize(system.column_start[m]);
+  system.value.resize(system.column_start[m]);
+  int* inner = system.row_index.data();
+  double* value = system.value.data();
+  system.rhs.resize(m);
+  system.solution.resize(m);
+  system.rhs_capillary.resize(surface_pressure.any() ? m : 0);
+  system.solution_capillary.resize(surface_pressure.any() ? m : 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index k = 0; k < m; ++k) {
     const Index i = part[k];
@@ -112,13 +110,13 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
       inner[y + 1] = r;
       value[y + 1] = v;
     }
-    system.b[k] = gamma * inv_dt2 * (p.number_density[i] - n0) / n0;
-    if (mixed) system.b[k] -= ops.divergence(i, p.velocity) / dt;
+    system.rhs[k] = gamma * inv_dt2 * (p.number_density[i] - n0) / n0;
+    if (mixed) system.rhs[k] -= ops.divergence(i, p.velocity) / dt;
     if (surface_pressure.any()) {
-      system.b_capillary[k] = surface_term;
-      system.p_capillary[k] = capillary != nullptr ? (*capillary)[i] : 0.0;
+      system.rhs_capillary[k] = surface_term;
+      system.solution_capillary[k] = capillary != nullptr ? (*capillary)[i] : 0.0;
     }
-    system.p[k] = p.pressure[i];
+    system.solution[k] = p.pressure[i];
   }
 }
 

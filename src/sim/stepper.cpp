@@ -112,21 +112,23 @@ void Stepper::remove_escaped(StepReport& report) {
            !world_.domain.contains(p.position[i]);
   };
   const std::vector<double>* release = p.has_field(kRelease) ? &p.scalar_field(kRelease) : nullptr;
+  const auto released_by_effect = [&](std::size_t i) {
+    return release != nullptr && (*release)[i] > 0.0;
+  };
   std::size_t gone = 0, solids = 0, released = 0;
   Vec3 where = Vec3::Zero();
-  std::vector<bool> keep(p.size(), true);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (escapes(i)) {
-      keep[i] = false;
       ++gone;
       solids += p.kind[i] == ParticleKind::Solid;
       where = p.position[i];
-    } else if (release != nullptr && (*release)[i] > 0.0) {
-      keep[i] = false;
+    } else if (released_by_effect(i)) {
       ++released;
     }
   }
-  if (gone + released == 0) return;
+  if (gone + released == 0) return;  // the usual step: nothing to remove, nothing allocated
+  std::vector<bool> keep(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) keep[i] = !escapes(i) && !released_by_effect(i);
   p.keep_only(keep);
   report.particles_left += gone;
   report.particles_released += released;
@@ -360,16 +362,16 @@ void Stepper::solve_pressure(double dt, StepReport& report) {
   report.phase.ppe_assembly += seconds_since(t0);
 
   t0 = Clock::now();
-  const SolveReport solved = solver_->solve(ppe_.A, ppe_.b, ppe_.p);
+  const SolveReport solved = solver_->solve(ppe_.A(), ppe_.b(), ppe_.p());
   report.solver_iterations += solved.iterations;
   report.solver_residual = solved.residual;
   report.solver_converged = solved.converged;
-  const bool capillary = ppe_.b_capillary.size() > 0;
+  const bool capillary = ppe_.has_capillary();
   const bool clamp = settings_.pressure.clamp_negative && !capillary;  // else on the sum, below
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Index r = ppe_.row_of_particle[i];
-    p.pressure[i] = r < 0 ? 0.0 : (clamp && ppe_.p[r] < 0.0) ? 0.0 : ppe_.p[r];
+    p.pressure[i] = r < 0 ? 0.0 : (clamp && ppe_.solution[r] < 0.0) ? 0.0 : ppe_.solution[r];
   }
   if (capillary) solve_capillary_pressure(report);
   report.phase.ppe_solve += seconds_since(t0);
@@ -387,7 +389,7 @@ void Stepper::solve_pressure(double dt, StepReport& report) {
 void Stepper::solve_capillary_pressure(StepReport& report) {
   auto& p = world_.particles;
   const auto n = static_cast<Index>(p.size());
-  const SolveReport solved = solver_->solve(ppe_.A, ppe_.b_capillary, ppe_.p_capillary);
+  const SolveReport solved = solver_->solve(ppe_.A(), ppe_.b_capillary(), ppe_.p_capillary());
   report.solver_iterations += solved.iterations;
   report.solver_converged = report.solver_converged && solved.converged;
   const PrescribedSurfacePressure surface(p);
@@ -397,7 +399,7 @@ void Stepper::solve_capillary_pressure(StepReport& report) {
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Index r = ppe_.row_of_particle[i];
-    capillary[i] = r >= 0 ? ppe_.p_capillary[r] : p.on_surface[i] ? surface(i) : 0.0;
+    capillary[i] = r >= 0 ? ppe_.solution_capillary[r] : p.on_surface[i] ? surface(i) : 0.0;
     double dynamic = p.pressure[i];
     if (clamp) dynamic = std::max(dynamic, next_to_other_fluid(i) ? -capillary[i] : 0.0);
     dynamic_pressure_[i] = dynamic;

@@ -82,8 +82,8 @@ TEST_P(ClosedDomain, HasNoSurfaceAndRowSumsAreTheCompressibility) {
   for (double k : {kappa, 0.0}) {
     PpeSystem ppe;
     assemble(s, ppe, k);
-    ASSERT_EQ(ppe.A.rows(), static_cast<Index>(p.size() - s.world->count(ParticleKind::Dummy)));
-    const Eigen::VectorXd row_sums = ppe.A * Eigen::VectorXd::Ones(ppe.A.cols());
+    ASSERT_EQ(ppe.A().rows(), static_cast<Index>(p.size() - s.world->count(ParticleKind::Dummy)));
+    const Eigen::VectorXd row_sums = ppe.A() * Eigen::VectorXd::Ones(ppe.A().cols());
     // Rounding: a row sums ~30-80 terms of size ~0.1-1 that cancel, so ~1e-14 absolute, well
     // below kappa / dt^2 = 4.5e-4 (a 1e-10 bound separates "singular" from "regularised").
     EXPECT_NEAR(row_sums.minCoeff(), k / (dt * dt), 1e-10) << "kappa " << k;
@@ -96,12 +96,12 @@ TEST_P(ClosedDomain, DirectAndIterativeSolveTheRegularisedSystem) {
   s.stepper->step();
   PpeSystem ppe;
   assemble(s, ppe, 0.45e-9);
-  ASSERT_GT(ppe.b.norm(), 0.0);
+  ASSERT_GT(ppe.b().norm(), 0.0);
 
   PressureSettings settings;
   settings.solver = "cholmod";
-  Eigen::VectorXd direct = Eigen::VectorXd::Zero(ppe.b.size());
-  const SolveReport d = make_pressure_solver(settings)->solve(ppe.A, ppe.b, direct);
+  Eigen::VectorXd direct = Eigen::VectorXd::Zero(ppe.b().size());
+  const SolveReport d = make_pressure_solver(settings)->solve(ppe.A(), ppe.b(), direct);
   ASSERT_TRUE(d.converged);  // the Cholesky factorisation exists: A is positive definite
   EXPECT_TRUE(direct.allFinite());
   EXPECT_LT(d.residual, 1e-10);
@@ -111,8 +111,8 @@ TEST_P(ClosedDomain, DirectAndIterativeSolveTheRegularisedSystem) {
   settings.solver = "cg";
   settings.tolerance = 1e-12;
   settings.max_iterations = 5000;
-  Eigen::VectorXd iterative = Eigen::VectorXd::Zero(ppe.b.size());
-  const SolveReport c = make_pressure_solver(settings)->solve(ppe.A, ppe.b, iterative);
+  Eigen::VectorXd iterative = Eigen::VectorXd::Zero(ppe.b().size());
+  const SolveReport c = make_pressure_solver(settings)->solve(ppe.A(), ppe.b(), iterative);
   EXPECT_TRUE(c.converged);
   EXPECT_LE((iterative - direct).lpNorm<Eigen::Infinity>(),
             1e-6 * direct.lpNorm<Eigen::Infinity>());

@@ -94,14 +94,14 @@ TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndWallParticles) {
     rows += expected;
     surface += p.kind[i] == ParticleKind::Fluid && p.on_surface[i];
   }
-  EXPECT_EQ(s.ppe.A.rows(), rows);
-  EXPECT_EQ(s.ppe.A.cols(), rows);
+  EXPECT_EQ(s.ppe.A().rows(), rows);
+  EXPECT_EQ(s.ppe.A().cols(), rows);
   EXPECT_GT(surface, 0);  // the column has a free surface
 }
 
 TEST(PpeSystem, IsSymmetricWithPositiveDominantDiagonal) {
   const AssembledSystem s;
-  const Eigen::SparseMatrix<double>& A = s.ppe.A;
+  const Eigen::SparseMatrix<double> A = s.ppe.A();
   ASSERT_GT(A.rows(), 100);
   // Symmetric to rounding: A_ij and A_ji use the same |r_ij| and the same mean density. (Exact in
   // practice; 1e-14 relative allows a reordered sum.) CHOLMOD reads only the lower triangle, so an
@@ -135,10 +135,10 @@ TEST(PpeSystem, SourceTermFollowsTheNumberDensity) {
   const PressureSettings& ps = s.scene.stepper->settings().pressure;
   const double dt = s.scene.stepper->settings().time_step.dt;
   const double n0 = w.reference.n0_number_density;
-  ASSERT_GT(s.ppe.b.norm(), 0.0);  // gravity compressed the column: the test is not trivial
-  for (Index k = 0; k < s.ppe.b.size(); ++k) {
+  ASSERT_GT(s.ppe.b().norm(), 0.0);  // gravity compressed the column: the test is not trivial
+  for (Index k = 0; k < s.ppe.b().size(); ++k) {
     const double n = w.particles.number_density[s.ppe.particle_of_row[k]];
-    EXPECT_NEAR(s.ppe.b[k], ps.relaxation / (dt * dt) * (n - n0) / n0, 1e-9 * s.ppe.b.norm());
+    EXPECT_NEAR(s.ppe.b()[k], ps.relaxation / (dt * dt) * (n - n0) / n0, 1e-9 * s.ppe.b().norm());
   }
 }
 
@@ -146,8 +146,8 @@ TEST(PressureSolvers, CholmodAndCgSolveTheSameSystem) {
   const AssembledSystem s;
   PressureSettings settings;
   settings.solver = "cholmod";
-  Eigen::VectorXd direct = Eigen::VectorXd::Zero(s.ppe.b.size());
-  const SolveReport d = make_pressure_solver(settings)->solve(s.ppe.A, s.ppe.b, direct);
+  Eigen::VectorXd direct = Eigen::VectorXd::Zero(s.ppe.b().size());
+  const SolveReport d = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), direct);
   ASSERT_TRUE(d.converged);
   EXPECT_LT(d.residual, 1e-12);  // a direct solve is exact to rounding
   ASSERT_GT(direct.norm(), 0.0);
@@ -156,8 +156,8 @@ TEST(PressureSolvers, CholmodAndCgSolveTheSameSystem) {
   settings.tolerance = 1e-10;
   for (const char* preconditioner : {"incomplete_cholesky", "jacobi", "amg"}) {
     settings.preconditioner = preconditioner;
-    Eigen::VectorXd iterative = Eigen::VectorXd::Zero(s.ppe.b.size());
-    const SolveReport c = make_pressure_solver(settings)->solve(s.ppe.A, s.ppe.b, iterative);
+    Eigen::VectorXd iterative = Eigen::VectorXd::Zero(s.ppe.b().size());
+    const SolveReport c = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), iterative);
     EXPECT_TRUE(c.converged) << preconditioner;
     EXPECT_LE(c.residual, 1e-10) << preconditioner;
     EXPECT_LE((iterative - direct).lpNorm<Eigen::Infinity>(),
@@ -197,8 +197,8 @@ TEST(PressureSolvers, MultigridIterationsStayFlatAsTheColumnIsRefined) {
     PressureSettings settings;
     settings.preconditioner = preconditioner;
     settings.tolerance = 1e-8;
-    Eigen::VectorXd p = Eigen::VectorXd::Zero(s.ppe.b.size());
-    const SolveReport r = make_pressure_solver(settings)->solve(s.ppe.A, s.ppe.b, p);
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(s.ppe.b().size());
+    const SolveReport r = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), p);
     EXPECT_TRUE(r.converged) << preconditioner << " at l0 = " << spacing;
     return r.iterations;
   };

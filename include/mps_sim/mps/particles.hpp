@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mps_sim/mps/particle_kind.hpp"
@@ -59,16 +60,19 @@ class Particles {
   // Per-particle fields owned by effects (conformation tensors, reference neighbours, damage...).
   // `initial` is the value of every particle now and of every particle added later (an inlet's
   // new blood gets elastic_id -1, "no solid", not 0). Returned references stay valid until the
-  // next add_*_field call.
+  // next add_*_field call. The lookups take a string_view (the maps compare transparently), so
+  // looking a field up by a constant name in the step loop builds no string and allocates nothing.
+  template <typename T>
+  using FieldMap = std::map<std::string, std::vector<T>, std::less<>>;
   std::vector<double>& add_scalar_field(const std::string& name, double initial = 0.0);
   std::vector<Vec3>& add_vector_field(const std::string& name, const Vec3& initial = Vec3::Zero());
-  std::vector<double>& scalar_field(const std::string& name);
-  std::vector<Vec3>& vector_field(const std::string& name);
-  const std::vector<double>& scalar_field(const std::string& name) const;
-  const std::vector<Vec3>& vector_field(const std::string& name) const;
-  bool has_field(const std::string& name) const;
-  const std::map<std::string, std::vector<double>>& scalar_fields() const { return scalars_; }
-  const std::map<std::string, std::vector<Vec3>>& vector_fields() const { return vectors_; }
+  std::vector<double>& scalar_field(std::string_view name);
+  std::vector<Vec3>& vector_field(std::string_view name);
+  const std::vector<double>& scalar_field(std::string_view name) const;
+  const std::vector<Vec3>& vector_field(std::string_view name) const;
+  bool has_field(std::string_view name) const;
+  const FieldMap<double>& scalar_fields() const { return scalars_; }
+  const FieldMap<Vec3>& vector_fields() const { return vectors_; }
 
   // Reorders every per-particle array so that new index k holds old particle order[k].
   void permute(const std::vector<Index>& order);
@@ -81,8 +85,8 @@ class Particles {
   std::uint64_t layout() const { return layout_.value; }
 
  private:
-  std::map<std::string, std::vector<double>> scalars_;
-  std::map<std::string, std::vector<Vec3>> vectors_;
+  FieldMap<double> scalars_;
+  FieldMap<Vec3> vectors_;
   std::map<std::string, double> scalar_initial_;  // the value of a particle added later
   std::map<std::string, Vec3> vector_initial_;
   std::int64_t next_id_ = 0;

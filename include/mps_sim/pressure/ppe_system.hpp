@@ -16,17 +16,42 @@
 
 namespace mps {
 
+// The system's storage is plain vectors that keep their capacity from step to step, and A, b and
+// p are Eigen views of them: the number of rows changes with the free surface at every step, and
+// an Eigen::SparseMatrix or VectorXd of a new size reallocates, while these allocate only when
+// the system outgrows every earlier one (no allocation in the step loop).
 struct PpeSystem {
-  Eigen::SparseMatrix<double> A;  // column-major, full symmetric pattern
-  Eigen::VectorXd b;
-  Eigen::VectorXd p;  // solution; holds the warm start on entry to a solver
+  Index rows() const { return static_cast<Index>(particle_of_row.size()); }
+  // Column-major, full symmetric pattern, rows sorted within each column.
+  Eigen::Map<const Eigen::SparseMatrix<double>> A() const {
+    return {rows(),           rows(),      column_start[rows()], column_start.data(),
+            row_index.data(), value.data()};
+  }
+  Eigen::Map<const Eigen::VectorXd> b() const { return view(rhs); }
+  Eigen::Map<Eigen::VectorXd> p() { return view(solution); }  // holds the warm start on entry
   // The capillary pressure's system (same A): b from the surface's prescribed pressures alone,
   // and its solution. Empty if the scene has no capillary pressure.
-  Eigen::VectorXd b_capillary;
-  Eigen::VectorXd p_capillary;
+  bool has_capillary() const { return !rhs_capillary.empty(); }
+  Eigen::Map<const Eigen::VectorXd> b_capillary() const { return view(rhs_capillary); }
+  Eigen::Map<Eigen::VectorXd> p_capillary() { return view(solution_capillary); }
+
+  std::vector<int> column_start{0};  // rows() + 1 entries
+  std::vector<int> row_index;
+  std::vector<double> value;
+  std::vector<double> rhs;
+  std::vector<double> solution;
+  std::vector<double> rhs_capillary;
+  std::vector<double> solution_capillary;
   std::vector<Index> row_of_particle;  // -1 for particles not in the system
   std::vector<Index> particle_of_row;
-  std::vector<int> column_start;  // assembly scratch
+
+ private:
+  static Eigen::Map<const Eigen::VectorXd> view(const std::vector<double>& v) {
+    return {v.data(), static_cast<Eigen::Index>(v.size())};
+  }
+  static Eigen::Map<Eigen::VectorXd> view(std::vector<double>& v) {
+    return {v.data(), static_cast<Eigen::Index>(v.size())};
+  }
 };
 
 // Builds A and b from the temporary number density (particles.number_density) and surface flags,

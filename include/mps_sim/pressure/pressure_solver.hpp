@@ -8,6 +8,12 @@
 
 namespace mps {
 
+// Views, not copies: they bind an Eigen::SparseMatrix / VectorXd and a Map of one (PpeSystem's)
+// alike.
+using SparseMatrixView = Eigen::Ref<const Eigen::SparseMatrix<double>>;
+using ConstVectorView = Eigen::Ref<const Eigen::VectorXd>;
+using VectorView = Eigen::Ref<Eigen::VectorXd>;
+
 struct SolveReport {
   int iterations = 0;     // 1 for a direct solve
   double residual = 0.0;  // |b - A p| / |b|
@@ -18,9 +24,9 @@ class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
   virtual std::string name() const = 0;
-  // Solves A p = b. On entry p holds the warm start (iterative solvers use it).
-  virtual SolveReport solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                            Eigen::VectorXd& p) = 0;
+  // Solves A p = b (A symmetric positive definite, full pattern, column-major). p has b's size;
+  // on entry it holds the warm start (iterative solvers use it).
+  virtual SolveReport solve(const SparseMatrixView& A, const ConstVectorView& b, VectorView p) = 0;
 };
 
 // "cholmod" or "cg"; throws std::invalid_argument naming the unknown solver.
