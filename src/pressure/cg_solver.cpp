@@ -7,6 +7,7 @@
 // the last, i.e. at every step, since the free surface changes the number of rows. These keep the
 // largest size seen, so that the step loop allocates nothing.
 #include <Eigen/IterativeLinearSolvers>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -36,6 +37,7 @@ class JacobiPreconditioner {
  public:
   bool compute(const SparseMatrixView& A) {
     auto inverse = inverse_diagonal_.head(A.cols());
+#pragma omp parallel for schedule(static)
     for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
       inverse[j] = 1.0;
       for (SparseMatrixView::InnerIterator it(A, j); it; ++it) {

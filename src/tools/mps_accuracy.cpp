@@ -55,6 +55,13 @@
 //   dt         2e-3, 1e-3, 5e-4 s at l0 = 0.025 m
 //   solver     cholmod (direct); cg + jacobi; cg + incomplete_cholesky; cg + amg (tolerance 1e-8)
 //   tolerance  cg relative residual 1e-4, 1e-6, 1e-8, with either preconditioner
+//   radii      the operators' radii in l0 (number density / gradient / Laplacian): 2.1/2.1/3.1
+//              (MPS-Basic's, the default), 2.1/2.1/2.1, 2.5/2.5/4.0, 3.1/3.1/3.1
+//   variant    the method's optional variants, one at a time: the mixed source (divergence +
+//              0.01 density, Tanaka & Masunaga 2010), the occupancy surface detector, Fickian
+//              particle shifting (Lind et al. 2012, coefficient 0.1)
+// There are no float rows: the engine computes in double only (single-precision elastic F and P
+// were tried, gained nothing measurable and broke Newton's third law, README).
 // --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
 // shared with the full run through the cache.
 #include <omp.h>
@@ -183,6 +190,28 @@ std::vector<Setting> dial_settings() {
       t.push_back(s);
     }
   }
+  struct Radii {
+    const char* label;
+    double number_density, gradient, laplacian;
+  };
+  for (const Radii& r : {Radii{"2.1/2.1/3.1", 2.1, 2.1, 3.1}, Radii{"2.1/2.1/2.1", 2.1, 2.1, 2.1},
+                         Radii{"2.5/2.5/4.0", 2.5, 2.5, 4.0}, Radii{"3.1/3.1/3.1", 3.1, 3.1, 3.1}}) {
+    Setting s = on_dial(baseline(), "radii", r.label);
+    s.extra = {"kernel.number_density_radius=" + fmt(r.number_density),
+               "kernel.gradient_radius=" + fmt(r.gradient),
+               "kernel.laplacian_radius=" + fmt(r.laplacian)};
+    t.push_back(s);
+  }
+  t.push_back(on_dial(baseline(), "variant", "standard"));
+  Setting mixed = on_dial(baseline(), "variant", "mixed source");
+  mixed.extra = {"pressure.source=mixed", "pressure.relaxation=0.01"};
+  t.push_back(mixed);
+  Setting occupancy = on_dial(baseline(), "variant", "occupancy surface");
+  occupancy.extra = {"pressure.surface_detector=occupancy"};
+  t.push_back(occupancy);
+  Setting shifting = on_dial(baseline(), "variant", "particle shifting");
+  shifting.extra = {"shifting.method=fickian", "shifting.coefficient=0.1"};
+  t.push_back(shifting);
   return t;
 }
 
