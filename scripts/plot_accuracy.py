@@ -5,7 +5,7 @@
                                               [--cost wall|cpu]
 
 One panel per problem, log axes, points coloured by dial (spacing, dt, solver, tolerance) and
-labelled with the dial value. The Pareto front (the lowest error reachable for a given cost) is
+labelled with the dial value (radii and method variants too). The Pareto front (the lowest error reachable for a given cost) is
 drawn as a step line through the non-dominated points. Failed runs are listed in their panel.
 Needs matplotlib and numpy (Debian's /usr/bin/python3 has both).
 """
@@ -26,6 +26,8 @@ DIAL_STYLE = {  # dial -> (colour, marker)
     "dt": ("tab:orange", "s"),
     "solver": ("tab:green", "^"),
     "tolerance": ("tab:red", "D"),
+    "radii": ("tab:cyan", "h"),
+    "variant": ("tab:olive", "p"),
 }
 OTHER_STYLES = [("tab:purple", "v"), ("tab:brown", "P"), ("tab:pink", "X"), ("tab:gray", "*")]
 
