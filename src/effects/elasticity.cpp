@@ -297,15 +297,22 @@ void Elasticity::update_deformation(World& world, bool outputs) {
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < m; ++k) {
     const Vec3& xi = position_of_id_[k];
-    Mat3 sum = Mat3::Zero();
+    // F = sum_j x_ij c_ij^T, accumulated column by column: as one Mat3 outer product per bond
+    // the compiler built the product in memory and read it back (a stalled store forward, 70 %
+    // of this loop's time under perf).
+    Vec3 f0 = Vec3::Zero(), f1 = Vec3::Zero(), f2 = Vec3::Zero();
     double n_i = 0.0;
     for (int b = bond_start_[k]; b < bond_start_[k + 1]; ++b) {
       const Vec3& xj = position_of_id_[bond_other_[b]];
       const Vec3 x = periodic ? world.domain.displacement(xi, xj) : Vec3(xj - xi);
-      sum += x * bond_c_[b].cast<double>().transpose();  // c = 0 for a broken bond
+      const auto& c = bond_c_[b];  // c = 0 for a broken bond
+      f0 += x * static_cast<double>(c[0]);
+      f1 += x * static_cast<double>(c[1]);
+      f2 += x * static_cast<double>(c[2]);
       if (settings_.strain_from_number_density && bond_intact_[b]) n_i += weight(x.norm(), re);
     }
-    Mat3 f = sum;
+    Mat3 f;
+    f << f0, f1, f2;
     if (d == 2) f(2, 2) = 1.0;
     const Mat3 e = 0.5 * (f.transpose() * f - Mat3::Identity());  // Green-Lagrange strain
     double trace = e.trace();
