@@ -7,7 +7,11 @@
 //  - under a uniform isotropic stress tau = T I the prescribed surface pressure is T all round,
 //    the pressure equation carries it inside (p = T: the total stress -p I + tau is 0), and after
 //    one step of the full stepper the block is still at rest; with surface_traction: true (no
-//    pressure to balance it) the same stress pulls the surface inward.
+//    pressure to balance it) the same stress pulls the surface inward;
+//  - the same block (20 x 10 mm) under tau = T I resting on a wider wall floor: where its free
+//    surface meets the floor, the floor's particles outside the pressure equation take the
+//    n.tau.n of the polymer beside them, and the corner particle there is not pulled into the
+//    floor (at 0, as before, it is: 24 times faster).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,6 +91,65 @@ TEST(ViscoelasticSurfacePressure, IsotropicStressIsBalancedByThePressure) {
   EXPECT_NEAR(interior, kT, 1e-3 * kT);
   EXPECT_GT(pulled, 1e-5);
   EXPECT_LT(balanced, 1e-3 * pulled);
+}
+
+// A polymer block under tau = T I resting on a wall floor that reaches 5 mm beyond either end:
+// the downward speed, after one step, of the block's bottom-left corner particle (at x = 5.5,
+// y = 0.5 mm), which has the floor's free-surface particles beside and below it.
+double contact_line_speed_after_a_step(bool wall_pressure, double* wall_surface_pressure) {
+  Scene s = load_scene_text(std::string(R"(
+name: polymer_on_floor
+dimension: 2
+spacing: 0.001
+time_step: {mode: fixed, dt: 1.0e-6}
+pressure: {compressibility: 0.0}
+materials:
+  polymer: {behaviour: fluid, density: 1000.0, viscosity: 1.0e-3}
+  floor: {behaviour: fixed_wall}
+bodies:
+  - {name: block, material: polymer, shape: box, min: [0.005, 0.0], max: [0.025, 0.01]}
+  - {name: floor, material: floor, shape: box, min: [0.0, -0.004], max: [0.03, 0.0],
+     fill: block, layers: 2, dummy_layers: 2}
+effects:
+  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, polymer_viscosity: 10.0,
+     surface_traction: pressure, wall_surface_pressure: )") +
+                                (wall_pressure ? "true" : "false") + "}\n",
+                            "polymer_on_floor", EffectRegistry::builtin());
+  auto& p = s.world->particles;
+  for (const char* f : {"tau_xx", "tau_yy"}) {
+    auto& tau = p.scalar_field(f);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == ParticleKind::Fluid) tau[i] = kT;
+    }
+  }
+  s.stepper->step();
+  const auto& surface = p.scalar_field(kPolymerSurfacePressure);
+  double down = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if (p.kind[i] == ParticleKind::Fluid && (x - Vec3(0.0055, 0.0005, 0.0)).norm() < 0.1 * kL0) {
+      down = -p.velocity[i].y();
+    }
+    // The floor's top particle 1 mm beyond the block's left end: on the surface, next to the
+    // fluid's corner.
+    if (p.kind[i] == ParticleKind::Wall && std::abs(x.y() + 0.5 * kL0) < 0.1 * kL0 &&
+        std::abs(x.x() - 0.0045) < 0.1 * kL0) {
+      *wall_surface_pressure = surface[i];
+    }
+  }
+  return down;
+}
+
+TEST(ViscoelasticSurfacePressure, WallBesideTheSurfaceTakesItsNormalStress) {
+  double wall = -1.0, wall_at_zero = -1.0;
+  const double contact = contact_line_speed_after_a_step(true, &wall);
+  const double pulled = contact_line_speed_after_a_step(false, &wall_at_zero);
+  std::printf("corner particle's downward speed after a step: %.3e m/s (floor beside it at "
+              "n.tau.n, %.2f Pa), %.3e m/s (at %.2f Pa)\n", contact, wall, pulled, wall_at_zero);
+  EXPECT_NEAR(wall, kT, 0.05 * kT);
+  EXPECT_EQ(wall_at_zero, 0.0);
+  EXPECT_GT(pulled, 5e-5);  // pulled into the floor (8.9e-5 m/s in 1 us: 89 m/s^2)
+  EXPECT_LT(std::abs(contact), 0.1 * pulled);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
                       "modulus", "epsilon", "materials", "formulation", "surface_traction",
-                      "artificial_stress"});
+                      "artificial_stress", "wall_surface_pressure"});
   const std::string model = params.text("model");
   const double lambda = params.positive("relaxation_time");
   const double mu0 = params.positive("polymer_viscosity");
@@ -52,14 +52,20 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   if (traction != "false" && traction != "true" && traction != "pressure") {
     params.fail("surface_traction", "expected false, true or pressure (got '" + traction + "')");
   }
+  const bool wall_pressure = params.flag("wall_surface_pressure", true);
+  if (params.has("wall_surface_pressure") && traction != "pressure") {
+    params.fail("wall_surface_pressure", "is for surface_traction: pressure");
+  }
   std::vector<char> carries = listed_fluids(params, world, "materials");
-  return std::make_unique<ViscoelasticStress>(
+  auto effect = std::make_unique<ViscoelasticStress>(
       world, std::move(m), std::move(carries),
       formulation == "stress" ? Formulation::Stress : Formulation::LogConformation,
       traction == "true"       ? SurfaceTraction::Symmetric
       : traction == "pressure" ? SurfaceTraction::Pressure
                                : SurfaceTraction::None,
       artificial);
+  effect->wall_surface_pressure_ = wall_pressure;
+  return effect;
 }
 
 ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
@@ -155,6 +161,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     acc[i] += coef * div / w.materials[p.material[i]].density;
     advance(i, grad_u, ctx.dt);
   }
+  if (pressure && wall_surface_pressure_) wall_surface_pressure(ctx, *surface_pressure);
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (Index i = 0; i < n; ++i) {
@@ -203,6 +210,38 @@ double ViscoelasticStress::normal_stress(Index i, const Vec3& s, double bound, i
   if (!(length > kDefinedShare * bound)) return tau_[i].topLeftCorner(d, d).trace() / d;
   const Vec3 n = s / length;
   return n.dot(tau_[i] * n);
+}
+
+// A wall or tool particle outside the pressure equation (on the free surface, where the fluid's
+// surface meets the wall) has a prescribed pressure too: without this, 0, while the fluid's
+// surface particle beside it holds n.tau.n. The capillary pressure's plain difference
+// (p_j - p_i) e_ij then pulls that fluid particle toward the wall particle with a force that
+// grows like 1 / r as they approach: measured on the spinnability scene (surface_traction:
+// pressure, Larson zeta = 0.01, 0.18 m/s), a surface particle crept from 0.4 l0 to 0.04 l0 of a
+// grip's wall particle, the run blew up at 0.187 s. The wall particle takes the
+// weight-averaged n.tau.n of its stress-carrying neighbours (0 without any), so the surface
+// pressure is continuous along the wall: the wall neither pulls nor pushes the contact line.
+void ViscoelasticStress::wall_surface_pressure(const EffectContext& ctx,
+                                               std::vector<double>& surface_pressure) const {
+  const World& w = ctx.world;
+  const auto& p = w.particles;
+  const auto n = static_cast<Index>(p.size());
+  const double re = w.re_gradient();
+  // Reads the fluid's entries, writes the walls': no particle is both.
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    if (p.kind[i] != ParticleKind::Wall && p.kind[i] != ParticleKind::Solid) continue;
+    double sum = 0.0, weights = 0.0;
+    for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
+      const Index j = *jp;
+      if (!carries(p, j)) continue;
+      const double wij = weight(w.domain.displacement(p.position[i], p.position[j]).norm(), re);
+      if (wij <= 0.0) continue;
+      sum += wij * surface_pressure[j];
+      weights += wij;
+    }
+    surface_pressure[i] = weights > 0.0 ? sum / weights : 0.0;
+  }
 }
 
 // RK4 sub-steps h with |L| h <= 0.5: one step of a fluid time step is accurate only while the

@@ -39,6 +39,10 @@
 // too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
 // undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
 // included, and the tangential part of the condition is left to the difference form (no jump).
+// Where the free surface meets a wall, the wall and tool particles outside the pressure equation
+// take the weight-averaged n.tau.n of their polymer neighbours as their prescribed pressure
+// (wall_surface_pressure: true, the default; false gives them 0, which pulls the fluid's contact
+// line into the wall: see wall_surface_pressure in the .cpp).
 // artificial_stress: eps (default 0: none). The symmetric form attracts two particles that a
 // tensile stress pulls apart the more, the closer they are (its pair force grows with the weight):
 // the tensile instability of particle methods (Swegle et al. 1995). In the spinnability scene's
@@ -100,6 +104,9 @@ class ViscoelasticStress : public Effect {
   // n.tau.n at particle i with s = sum_j (x_i - x_j) w_ij / r_ij^2 and the bound sum_j w_ij / r_ij
   // of |s| (surface_traction: pressure), in d dimensions.
   double normal_stress(Index i, const Vec3& s, double bound, int d) const;
+  // surface_traction: pressure: each wall, tool or solid particle's prescribed surface pressure,
+  // the weight-averaged n.tau.n of its stress-carrying neighbours (0 without any).
+  void wall_surface_pressure(const EffectContext& ctx, std::vector<double>& surface_pressure) const;
   // Advances the state of particle i (from tau_[i] or psi_[i]) over dt under grad_u.
   void advance(Index i, const Mat3& grad_u, double dt);
 
@@ -110,6 +117,9 @@ class ViscoelasticStress : public Effect {
   std::vector<char> carries_;           // per material
   std::vector<Mat3> tau_, psi_, next_;  // scratch; next_ is tau or psi after the step
   std::vector<Mat3> tensile_;           // -eps times the tensile part of tau_ (artificial stress)
+  // surface_traction: pressure: walls beside the polymer's free surface take its n.tau.n
+  // (wall_surface_pressure key, default true; false: 0, as before).
+  bool wall_surface_pressure_ = true;
   double largest_stress_ = 0.0;         // max |tau| after the last step, for the time-step limit
 };
 
