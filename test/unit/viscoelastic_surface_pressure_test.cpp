@@ -144,8 +144,10 @@ TEST(ViscoelasticSurfacePressure, WallBesideTheSurfaceTakesItsNormalStress) {
   double wall = -1.0, wall_at_zero = -1.0;
   const double contact = contact_line_speed_after_a_step(true, &wall);
   const double pulled = contact_line_speed_after_a_step(false, &wall_at_zero);
-  std::printf("corner particle's downward speed after a step: %.3e m/s (floor beside it at "
-              "n.tau.n, %.2f Pa), %.3e m/s (at %.2f Pa)\n", contact, wall, pulled, wall_at_zero);
+  std::printf(
+      "corner particle's downward speed after a step: %.3e m/s (floor beside it at "
+      "n.tau.n, %.2f Pa), %.3e m/s (at %.2f Pa)\n",
+      contact, wall, pulled, wall_at_zero);
   EXPECT_NEAR(wall, kT, 0.05 * kT);
   EXPECT_EQ(wall_at_zero, 0.0);
   EXPECT_GT(pulled, 5e-5);  // pulled into the floor (8.9e-5 m/s in 1 us: 89 m/s^2)

@@ -120,7 +120,7 @@ class ViscoelasticStress : public Effect {
   // surface_traction: pressure: walls beside the polymer's free surface take its n.tau.n
   // (wall_surface_pressure key, default true; false: 0, as before).
   bool wall_surface_pressure_ = true;
-  double largest_stress_ = 0.0;         // max |tau| after the last step, for the time-step limit
+  double largest_stress_ = 0.0;  // max |tau| after the last step, for the time-step limit
 };
 
 }  // namespace mps
