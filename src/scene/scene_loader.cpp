@@ -160,7 +160,8 @@ CollisionSettings read_collision(const ParamReader& r) {
   CollisionSettings c;
   if (!r.has("collision")) return c;
   const ParamReader p = r.child("collision");
-  p.expect_keys({"enabled", "distance", "solid_distance", "light_distance", "restitution"});
+  p.expect_keys(
+      {"enabled", "distance", "solid_distance", "light_distance", "restitution", "wall_push_out"});
   c.enabled = p.flag("enabled", c.enabled);
   c.distance = p.positive("distance", c.distance);
   c.solid_distance = p.positive("solid_distance", c.solid_distance);
@@ -168,6 +169,7 @@ CollisionSettings read_collision(const ParamReader& r) {
   if (c.light_distance < 0.0) p.fail("light_distance", "must be >= 0 (0: distance)");
   c.restitution = p.number("restitution", c.restitution);
   if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
+  c.wall_push_out = p.flag("wall_push_out", c.wall_push_out);
   return c;
 }
 

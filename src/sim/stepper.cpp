@@ -335,6 +335,36 @@ void Stepper::collide() {
     if (!moves_freely(p.kind[i])) continue;
     p.velocity[i] = new_velocity[i];
   }
+  if (settings_.collision.wall_push_out) push_out_of_walls(dc_fluid);
+}
+
+// collision.wall_push_out: each fluid particle closer than dc to wall or tool particles moves
+// out by the largest overlap, along the sum of the overlapping pairs' directions (a corner's two
+// walls push it out diagonally); walls do not move.
+void Stepper::push_out_of_walls(double dc) {
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  std::vector<Vec3>& shift = acc_;  // reuse the acceleration buffer
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index i = 0; i < n; ++i) {
+    shift[i].setZero();
+    if (!moves_freely(p.kind[i])) continue;
+    Vec3 away = Vec3::Zero();
+    double overlap = 0.0;
+    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
+      const Index j = *jp;
+      if (p.kind[j] != ParticleKind::Wall) continue;
+      const Vec3 r = world_.domain.displacement(p.position[j], p.position[i]);  // j to i
+      const double dist = r.norm();
+      if (dist >= dc || dist <= 0.0) continue;
+      away += (dc - dist) / dist * r;
+      overlap = std::max(overlap, dc - dist);
+    }
+    const double length = away.norm();
+    if (length > 0.0) shift[i] = (overlap / length) * away;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) p.position[i] += shift[i];
 }
 
 void Stepper::solve_pressure(double dt, StepReport& report) {

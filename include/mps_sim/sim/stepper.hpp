@@ -103,6 +103,7 @@ class Stepper {
   int advance_solids(double dt);
   void move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls);
   void collide();
+  void push_out_of_walls(double dc);
   void solve_pressure(double dt, StepReport& report);
   void correct_with_pressure_gradient(double dt);
   static bool fluid_densities_differ(const World& world);

@@ -31,6 +31,11 @@ struct CollisionSettings {
   // pairwise) and its particles pair up; 0.7 keeps the 1000:1 bubble whole (measured).
   double light_distance = 0.0;
   double restitution = 0.2;  // coefficient of restitution
+  // A fluid particle closer than `distance` to a wall or tool particle is moved out to that
+  // distance (default false: only approaching pairs are treated, by velocity). A pair at rest in
+  // tension is not approaching, and its negative pressure draws it together (measured on the
+  // spinnability pulls, see README).
+  bool wall_push_out = false;
 };
 
 struct NeighborSettings {
