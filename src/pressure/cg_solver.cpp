@@ -82,6 +82,11 @@ class CgSolver : public PressureSolver {
     SolveReport report;
     const Eigen::Index m = A.rows();
     if (m == 0) return report;
+    const double b_norm2 = b.squaredNorm();
+    if (b_norm2 == 0.0) {
+      x.setZero();
+      return report;
+    }
     if (!preconditioner_.compute(A)) {
       report.converged = false;
       return report;
@@ -95,11 +100,6 @@ class CgSolver : public PressureSolver {
     auto Ad = product_.head(m);
 
     r.noalias() = b - At * x;
-    const double b_norm2 = b.squaredNorm();
-    if (b_norm2 == 0.0) {
-      x.setZero();
-      return report;
-    }
     const double threshold =
         std::max(tolerance_ * tolerance_ * b_norm2, std::numeric_limits<double>::min());
     double r_norm2 = r.squaredNorm();

@@ -7,7 +7,7 @@
 //    all neighbours with a velocity (fluid, walls and tools: their velocity is the no-slip value).
 //  - tau_v at i advances by RK4 steps of the model's ODE with L_i held over the step, as many as
 //    keep |L_i| h <= 0.5 (one while the flow is smooth); a state that comes out non-finite is
-//    not taken (the particle keeps its stress).
+//    kept, so that the Stepper's checks see it and roll the step back or report it.
 //  - div tau_v by the MPS gradient of each row of tau over the neighbours that carry stress; a
 //    wall or another material counts as tau_j = tau_i (no stress jump at a wall).
 // The solvent part tau_s = 2 mu_s D of Eq. 33-34 is the material's own viscosity (the
