@@ -61,6 +61,7 @@ mps_add_test(unit_surface_tension unit test/unit/surface_tension_test.cpp TIMEOU
 mps_add_test(unit_viscoelastic_surface_traction unit test/unit/viscoelastic_surface_traction_test.cpp TIMEOUT 60)
 mps_add_test(unit_viscoelastic_artificial_stress unit test/unit/viscoelastic_artificial_stress_test.cpp TIMEOUT 60)
 mps_add_test(unit_viscoelastic_surface_pressure unit test/unit/viscoelastic_surface_pressure_test.cpp TIMEOUT 60)
+mps_add_test(unit_viscoelastic_velocity_gradient unit test/unit/viscoelastic_velocity_gradient_test.cpp TIMEOUT 60)
 mps_add_test(unit_particle_shifting unit test/unit/particle_shifting_test.cpp TIMEOUT 60)
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)

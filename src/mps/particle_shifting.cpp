@@ -1,9 +1,9 @@
 #include "mps_sim/mps/particle_shifting.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/renormalisation.hpp"
 #include "mps_sim/sim/world.hpp"
 
 namespace mps {
@@ -127,13 +127,10 @@ void ParticleShifting::compute_taylor_directions(const World& world,
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
     for_each_same_fluid_neighbor(
         world, neighbors, i, re,
-        [&](Index, const Vec3& r, double r2, double w) { m += w / r2 * r * r.transpose(); });
-    if (d == 2) m(2, 2) = 0.5 * m.trace();  // 2D: z plays no part (r_z = 0)
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(m, Eigen::EigenvaluesOnly);
-    const auto& ev = eig.eigenvalues();  // ascending
-    const bool well_posed = ev(2) > 0.0 && ev(0) > 0.2 * ev(2);
-    direction_[i] = well_posed ? Vec3(m.inverse() * shift_[i]) : Vec3(plain * shift_[i]);
+        [&](Index, const Vec3& r, double r2, double w) { add_to_renormalisation(m, r, r2, w); });
+    Eigen::Matrix3d inverse;
+    const bool well_posed = invert_renormalisation(m, d, inverse);
+    direction_[i] = well_posed ? Vec3(inverse * shift_[i]) : Vec3(plain * shift_[i]);
   }
 }
 

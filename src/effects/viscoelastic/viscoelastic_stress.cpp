@@ -7,6 +7,7 @@
 #include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/effects/viscoelastic/log_conformation.hpp"
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/renormalisation.hpp"
 
 namespace mps {
 
@@ -18,7 +19,7 @@ constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
                       "modulus", "epsilon", "materials", "formulation", "surface_traction",
-                      "artificial_stress", "wall_surface_pressure"});
+                      "artificial_stress", "wall_surface_pressure", "velocity_gradient"});
   const std::string model = params.text("model");
   const double lambda = params.positive("relaxation_time");
   const double mu0 = params.positive("polymer_viscosity");
@@ -56,6 +57,10 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   if (params.has("wall_surface_pressure") && traction != "pressure") {
     params.fail("wall_surface_pressure", "is for surface_traction: pressure");
   }
+  const std::string gradient = params.text("velocity_gradient", "mps");
+  if (gradient != "mps" && gradient != "renormalised") {
+    params.fail("velocity_gradient", "expected mps or renormalised (got '" + gradient + "')");
+  }
   std::vector<char> carries = listed_fluids(params, world, "materials");
   auto effect = std::make_unique<ViscoelasticStress>(
       world, std::move(m), std::move(carries),
@@ -65,6 +70,7 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
                                : SurfaceTraction::None,
       artificial);
   effect->wall_surface_pressure_ = wall_pressure;
+  effect->renormalised_gradient_ = gradient == "renormalised";
   return effect;
 }
 
@@ -131,6 +137,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       continue;
     }
     Mat3 grad_u = Mat3::Zero();    // L_ab = d u_a / d x_b (Eq. 38)
+    Mat3 m = Mat3::Zero();         // the renormalisation of grad_u (renormalised_gradient_)
     Vec3 div = Vec3::Zero();       // (div tau)_a = d tau_ab / d x_b (Eq. 32)
     Vec3 occupied = Vec3::Zero();  // sum_j e_ij over every particle: -n delta at a free surface
     double bound = 0.0;            // sum_j |e_ij| >= |occupied|
@@ -147,6 +154,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       bound += wij / std::sqrt(r2);
       if (dummy) continue;
       grad_u += (p.velocity[j] - p.velocity[i]) * e.transpose();
+      if (renormalised_gradient_) add_to_renormalisation(m, r, r2, wij);
       if (!carries(p, j)) continue;
       div += (tau_[j] - tau_[i]) * e;
       if (artificial) {
@@ -156,7 +164,12 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     }
     if (symmetric) div += 2.0 * tau_[i] * occupied;  // = sum_j (tau_i + tau_j) e_ij
     if (pressure) (*surface_pressure)[i] = normal_stress(i, occupied, bound, w.dimension());
-    grad_u *= coef;
+    Mat3 inverse;
+    if (renormalised_gradient_ && invert_renormalisation(m, w.dimension(), inverse)) {
+      grad_u = grad_u * inverse;
+    } else {
+      grad_u *= coef;
+    }
     if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
     acc[i] += coef * div / w.materials[p.material[i]].density;
     advance(i, grad_u, ctx.dt);

@@ -4,7 +4,11 @@
 // Giesekus Eq. 35, Larson Eq. 36, Phan-Thien-Tanner; constitutive_model.hpp) under its velocity
 // gradient, and the fluid feels div tau_v (Eq. 32).
 //  - L_i = grad u at i (Eq. 38) by the MPS gradient (Eq. 19) of each velocity component over
-//    all neighbours with a velocity (fluid, walls and tools: their velocity is the no-slip value).
+//    all neighbours with a velocity (fluid, walls and tools: their velocity is the no-slip value);
+//    with velocity_gradient: renormalised, the same sum times M_i^-1 (renormalisation.hpp), exact
+//    for a linear velocity however few the neighbours: the plain gradient's d / n0 sees in a
+//    thread a few particles across only the share of the neighbours it has, and the polymer there
+//    a fraction of the strain rate (measured: the spinnability section of the README).
 //  - tau_v at i advances by RK4 steps of the model's ODE with L_i held over the step, as many as
 //    keep |L_i| h <= 0.5 (one while the flow is smooth); a state that comes out non-finite is
 //    kept, so that the Stepper's checks see it and roll the step back or report it.
@@ -120,6 +124,9 @@ class ViscoelasticStress : public Effect {
   // surface_traction: pressure: walls beside the polymer's free surface take its n.tau.n
   // (wall_surface_pressure key, default true; false: 0, as before).
   bool wall_surface_pressure_ = true;
+  // velocity_gradient: renormalised: L_i = S_i M_i^-1 (renormalisation.hpp) where M_i is
+  // well-conditioned, the plain MPS gradient elsewhere; mps (default): the plain one everywhere.
+  bool renormalised_gradient_ = false;
   double largest_stress_ = 0.0;  // max |tau| after the last step, for the time-step limit
 };
 
