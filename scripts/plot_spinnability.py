@@ -13,8 +13,9 @@ Reads the run's PVD series (frames/frame_*.vtu) and RUN_DIR/events.csv and write
                    by default the first frame, two frames before the break, the frame after it
                    and the last frame, each titled with its time.
   DIR/thread_<t>.png  one picture per snapshot.
-  DIR/neck.png     the radius of the thread's middle (the largest distance from the x axis of
-                   the fluid in |x| < 0.75 l0) against time, the break marked.
+  DIR/neck.png     the thinnest slab of the thread (l0 wide, anywhere between the grips'
+                   rims): its number of fluid particles and its radius (the largest distance
+                   from the x axis) against time, the break marked.
 DIR defaults to RUN_DIR.
 """
 import argparse
@@ -58,10 +59,21 @@ def spacing_of(frame):
     return float(d[d > 0].min())
 
 
-def neck_radius(frame, l0):
-    pos = frame["position"][frame["kind"] == KIND_FLUID]
-    mid = np.abs(pos[:, 0]) < 0.75 * l0
-    return float(np.hypot(pos[mid, 1], pos[mid, 2]).max()) if mid.any() else 0.0
+def neck(frame, l0):
+    """(particles, radius) of the thinnest slab of the thread: of the slabs l0 wide between the
+    grips' rims (the innermost tool particles on either side of x = 0), the one with the fewest
+    fluid particles, and the largest distance of those from the x axis (0 when it is empty)."""
+    pos = frame["position"]
+    fluid = pos[frame["kind"] == KIND_FLUID]
+    tools = pos[frame["kind"] != KIND_FLUID]
+    left, right = tools[tools[:, 0] < 0, 0].max(), tools[tools[:, 0] > 0, 0].min()
+    best = None
+    for x in np.arange(left + 0.5 * l0, right - 0.5 * l0 + 1e-12, 0.5 * l0):
+        cut = fluid[np.abs(fluid[:, 0] - x) < 0.5 * l0]
+        r = float(np.hypot(cut[:, 1], cut[:, 2]).max()) if len(cut) else 0.0
+        if best is None or len(cut) < best[0]:
+            best = (len(cut), r)
+    return best if best else (0, 0.0)
 
 
 def draw(ax, frame, vmax, slab):
@@ -127,16 +139,19 @@ def main():
     fig.suptitle(f"{os.path.basename(os.path.normpath(args.run_dir))}: {head}", fontsize=10)
     fig.savefig(os.path.join(out, "thread.png"), dpi=110)
     print(f"wrote {out}/thread.png ({len(picks)} snapshots; {head})")
-    radius = [neck_radius(f, l0) for f in frames]
+    necks = [neck(f, l0) for f in frames]
     fig, ax = plt.subplots(figsize=(6, 3.2))
-    ax.plot(times, np.array(radius) * 1e3, "o-", ms=3)
+    ax.plot(times, [n for n, _ in necks], "o-", ms=3, label="fluid particles in the slab")
+    rax = ax.twinx()
+    rax.plot(times, [1e3 * r for _, r in necks], "s-", ms=2, color="tab:green", alpha=0.6)
+    rax.set_ylabel("its radius (mm)", color="tab:green")
     if broke:
         ax.axvline(broke[0], color="tab:red", ls="--",
                    label=f"thread_broke (stretch {1e3 * broke[1]:.1f} mm)")
-        ax.legend(fontsize=8)
+    ax.legend(fontsize=8)
     ax.set_xlabel("t (s)")
-    ax.set_ylabel("radius of the middle (mm)")
-    ax.set_title("neck: fluid in |x| < 0.75 l0 (0 once the middle is empty)", fontsize=9)
+    ax.set_ylabel("particles in the thinnest slab")
+    ax.set_title("neck: the thinnest slab (l0 wide) between the grips", fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "neck.png"), dpi=110)

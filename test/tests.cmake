@@ -95,7 +95,7 @@ mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp T
 mps_add_test(stability_bubble stability test/stability/bubble_test.cpp TIMEOUT 300)
 mps_add_test(stability_vessel_hard_cases stability test/stability/vessel_hard_cases_test.cpp TIMEOUT 600)
 mps_add_test(stability_vessel_rupture stability test/stability/vessel_rupture_test.cpp TIMEOUT 120)
-mps_add_test(stability_spinnability stability test/stability/spinnability_test.cpp TIMEOUT 120)
+mps_add_test(stability_spinnability stability test/stability/spinnability_test.cpp TIMEOUT 400)
 mps_add_test(stability_cut_at_peak_pressure stability test/stability/cut_at_peak_pressure_test.cpp
   TIMEOUT 120)
 mps_add_test(stability_pulsatile_long_run stability test/stability/pulsatile_long_run_test.cpp

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -353,7 +354,8 @@ struct BodySpec {
   double thickness = 0.0;
   Vec3 velocity = Vec3::Zero();
   double jitter = 0.0;  // random displacement of each particle, at most this (l0) per axis
-  Vec3 lo, hi;          // lattice bounds to scan
+  std::uint64_t jitter_seed = 0;  // which random displacements (0: the default set)
+  Vec3 lo, hi;                    // lattice bounds to scan
 };
 
 std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
@@ -600,11 +602,11 @@ std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube,
 }
 
 BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry) {
-  p.expect_keys({"name",     "material",     "shape", "min",        "max",      "center",
-                 "radius",   "base",         "axis",  "length",     "fill",     "thickness",
-                 "layers",   "dummy_layers", "open",  "open_ends",  "velocity", "active",
-                 "file",     "label",        "scale", "voxel_size", "offset",   "clip",
-                 "position", "jitter"});
+  p.expect_keys({"name",     "material",     "shape",      "min",        "max",      "center",
+                 "radius",   "base",         "axis",       "length",     "fill",     "thickness",
+                 "layers",   "dummy_layers", "open",       "open_ends",  "velocity", "active",
+                 "file",     "label",        "scale",      "voxel_size", "offset",   "clip",
+                 "position", "jitter",       "jitter_seed"});
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -639,6 +641,10 @@ BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry
   if (b.jitter < 0.0 || b.jitter > 0.25)
     p.fail("jitter", "must be in [0, 0.25] (units of spacing)");
   if (b.jitter > 0.0 && b.wall) p.fail("jitter", "is for fluid and elastic bodies, not walls");
+  const int seed = p.integer("jitter_seed", 0);
+  if (seed < 0) p.fail("jitter_seed", "must be >= 0");
+  if (p.has("jitter_seed") && !(b.jitter > 0.0)) p.fail("jitter_seed", "is for a body with jitter");
+  b.jitter_seed = static_cast<std::uint64_t>(seed);
   b.shape->bounds(b.lo, b.hi);
   if (b.wall) {
     const double margin = (b.wall_layers + b.dummy_layers) * w.spacing;
@@ -659,11 +665,12 @@ struct LatticeHash {
   }
 };
 
-// A displacement of at most `jitter` l0 per axis, uniform, from the lattice point alone (the same
-// scene gives the same particles). It breaks the lattice's mirror symmetries: a box pulled apart
-// symmetrically has no particle on its middle plane, and none can ever cross it.
-Vec3 lattice_jitter(const LatticeKey& key, double jitter, int d) {
-  std::mt19937_64 rng(LatticeHash()(key) ^ 0x9e3779b97f4a7c15ULL);
+// A displacement of at most `jitter` l0 per axis, uniform, from the lattice point and the seed
+// alone (the same scene gives the same particles; another seed, another random set of the same
+// statistics). It breaks the lattice's mirror symmetries: a box pulled apart symmetrically has no
+// particle on its middle plane, and none can ever cross it.
+Vec3 lattice_jitter(const LatticeKey& key, double jitter, std::uint64_t seed, int d) {
+  std::mt19937_64 rng(LatticeHash()(key) ^ 0x9e3779b97f4a7c15ULL ^ (seed * 0xbf58476d1ce4e5b9ULL));
   std::uniform_real_distribution<double> u(-jitter, jitter);
   Vec3 dx = Vec3::Zero();
   for (int a = 0; a < d; ++a) dx[a] = u(rng);
@@ -705,7 +712,7 @@ void fill_body(const BodySpec& b, World& w, std::unordered_set<LatticeKey, Latti
           if (b.hollow && sd < -b.thickness) continue;
         }
         if (!taken.insert({i, j, k}).second) continue;
-        if (b.jitter > 0.0) x += l0 * lattice_jitter({i, j, k}, b.jitter, d);
+        if (b.jitter > 0.0) x += l0 * lattice_jitter({i, j, k}, b.jitter, b.jitter_seed, d);
         const Index idx = w.particles.add(x, kind, b.material);
         w.particles.velocity[idx] = b.wall ? w.materials[b.material].wall_velocity : b.velocity;
         if (b.wall) w.particles.scalar_field(kWallDistance)[idx] = std::abs(sd);

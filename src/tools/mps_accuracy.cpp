@@ -43,7 +43,12 @@
 //                   2 ms after the thread_broke event: relative error of the stretch length at
 //                   break (and so of the break time) against a run at l0 = 1 mm; dials of its own
 //                   (thread_dials(): spacing, and max_dt under the adaptive step's viscous limit);
-//                   not in --quick (the reference takes about two minutes).
+//                   not in --quick (the reference takes about seven minutes). At l0 = 1 mm the
+//                   shipped thread does not break within the run (60 mm): its rows then say
+//                   "reference unbroken" and give their own stretch at break.
+//   thread_force    the same scene to 0.15 s: relative error of the mean axial force on the
+//                   right grip over t in [0.05, 0.15] s against the run at l0 = 1 mm; the same
+//                   dials; not in --quick.
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
@@ -194,8 +199,9 @@ std::vector<Setting> dial_settings() {
     const char* label;
     double number_density, gradient, laplacian;
   };
-  for (const Radii& r : {Radii{"2.1/2.1/3.1", 2.1, 2.1, 3.1}, Radii{"2.1/2.1/2.1", 2.1, 2.1, 2.1},
-                         Radii{"2.5/2.5/4.0", 2.5, 2.5, 4.0}, Radii{"3.1/3.1/3.1", 3.1, 3.1, 3.1}}) {
+  for (const Radii& r :
+       {Radii{"2.1/2.1/3.1", 2.1, 2.1, 3.1}, Radii{"2.1/2.1/2.1", 2.1, 2.1, 2.1},
+        Radii{"2.5/2.5/4.0", 2.5, 2.5, 4.0}, Radii{"3.1/3.1/3.1", 3.1, 3.1, 3.1}}) {
     Setting s = on_dial(baseline(), "radii", r.label);
     s.extra = {"kernel.number_density_radius=" + fmt(r.number_density),
                "kernel.gradient_radius=" + fmt(r.gradient),
@@ -778,8 +784,8 @@ Outcome bubble_burst(const Setting& s, Context& ctx) {
 // run stops 2 ms after the break. Dials of its own (thread_dials(): spacing at the scene's
 // adaptive step, and max_dt at l0 = 1.4 mm). The CSV's dt is the mean step the run took
 // (Outcome::dt). Not in --quick: the reference takes about two minutes on one thread.
-constexpr double kThreadDuration = 0.15;  // s: a run that has not broken by then has failed
-constexpr double kThreadPull = 0.1;       // m/s, the grips' speed apart (the scene's keyframes)
+constexpr double kThreadDuration = 0.6;  // s: a run that has not broken by then has failed
+constexpr double kThreadPull = 0.1;      // m/s, the grips' speed apart (the scene's keyframes)
 
 // The scene's own step (adaptive: Courant 0.2, max_dt 1 ms) and PPE (cg + jacobi, 1e-6).
 Setting thread_baseline() {
@@ -848,19 +854,66 @@ const Simulated& thread_run(const Setting& setting, Context& ctx) {
 Outcome thread_break(const Setting& setting, Context& ctx) {
   const Simulated& ref_run = thread_run(thread_reference_setting(), ctx);
   const ThreadBreak ref = thread_break_of(ref_run);
-  if (!std::isfinite(ref.stretch)) {
-    throw std::runtime_error("thread reference run did not break: " + ref_run.summary.failure);
-  }
   const Simulated& s = thread_run(setting, ctx);
   Outcome o = finish(s, 0.0);  // the run ends 2 ms after the break, not at a fixed time
   if (s.summary.steps > 0) o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
   const ThreadBreak b = thread_break_of(s);
+  const std::string own = std::isfinite(b.stretch)
+                              ? "this run broke at " + fmt(b.time, "%.4g") + " s, stretch " +
+                                    fmt(1e3 * b.stretch, "%.4g") + " mm"
+                              : "this run did not break";
+  if (!std::isfinite(ref.stretch)) {
+    // At the chapter's l0 the traction-free thread outlasts the pull: no break to compare with.
+    o.reference = "refined run l0=0.001 did not break within " + fmt(kThreadDuration) + " s (" +
+                  fmt(1e3 * kThreadPull * kThreadDuration) + " mm) " +
+                  (ref_run.summary.failure.empty() ? "" : "(" + ref_run.summary.failure + ") ") +
+                  "; " + own;
+    if (o.status == "ok") o.status = "reference unbroken";
+    return o;
+  }
   o.reference = "refined run l0=0.001 (break at " + fmt(ref.time, "%.4g") + " s, stretch " +
                 fmt(1e3 * ref.stretch, "%.4g") +
                 " mm); relative error of the stretch at break (= that of the break time: the "
-                "grips part at a constant speed)";
+                "grips part at a constant speed); " +
+                own;
   if (o.status == "ok" && !std::isfinite(b.stretch)) o.status = "no break";
   if (o.status == "ok") o.error = std::abs(b.stretch - ref.stretch) / ref.stretch;
+  return o;
+}
+
+// (g) The thread's tension: the mean axial force on the right grip over t in [0.05, 0.15] s
+// (a stretch of 5-15 mm, the thread whole in every run), against the same at l0 = 1 mm. Same
+// scene and dials as thread_break; each run stops at 0.15 s.
+constexpr double kThreadForceStart = 0.05, kThreadForceEnd = 0.15;  // s
+
+double mean_grip_force(const Simulated& s) {
+  const std::size_t fx = column(s, "grip_right_fx");
+  double sum = 0.0;
+  long n = 0;
+  for (const auto& row : s.rows) {
+    if (row[0] < kThreadForceStart - 1e-12) continue;
+    sum += row[fx];
+    ++n;
+  }
+  return n > 0 ? sum / double(n) : kNaN;
+}
+
+const Simulated& thread_force_run(const Setting& setting, Context& ctx) {
+  auto ov = setting.overrides();
+  ov.push_back("output.probe_every=5");
+  return cached_run(ctx, "/spinnability.yaml", ov, kThreadForceEnd);
+}
+
+Outcome thread_force(const Setting& setting, Context& ctx) {
+  const double ref = mean_grip_force(thread_force_run(thread_reference_setting(), ctx));
+  const Simulated& s = thread_force_run(setting, ctx);
+  Outcome o = finish(s, kThreadForceEnd);
+  if (s.summary.steps > 0) o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
+  const double f = mean_grip_force(s);
+  o.reference = "refined run l0=0.001 (" + fmt(1e3 * ref, "%.4g") +
+                " mN); relative error of the mean axial grip force over t in [0.05, 0.15] s (" +
+                fmt(1e3 * f, "%.4g") + " mN here)";
+  if (o.status == "ok") o.error = std::abs(f - ref) / std::abs(ref);
   return o;
 }
 
@@ -882,7 +935,8 @@ std::vector<Problem> problems() {
       {"viscoelastic_shear_wave", mps::OldroydBShearWave{}.amplitude0, &shear_wave, &wave_dials},
       {"bubble_rise", 0.2, &bubble_rise, &bubble_dials},
       {"bubble_burst", 0.2, &bubble_burst, &bubble_dials},
-      {"thread_break", kThreadPull, &thread_break, &thread_dials}};
+      {"thread_break", kThreadPull, &thread_break, &thread_dials},
+      {"thread_force", kThreadPull, &thread_force, &thread_dials}};
 }
 
 // ---- main

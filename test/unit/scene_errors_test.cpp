@@ -145,6 +145,10 @@ TEST(SceneErrors, ViscoelasticValues) {
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, surface_traction: yes_please}"),
                "bad.yaml:13: effects[0].surface_traction", "expected false, true or pressure");
+  expect_error(with_line(13,
+                         "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
+                         "polymer_viscosity: 1.0, velocity_gradient: exact}"),
+               "bad.yaml:13: effects[0].velocity_gradient", "expected mps or renormalised");
 }
 
 TEST(SceneErrors, ShiftingAndJitterValues) {
@@ -158,6 +162,10 @@ TEST(SceneErrors, ShiftingAndJitterValues) {
                "bad.yaml:9: bodies[0].jitter", "must be in [0, 0.25]");
   expect_error(with_line(11, "     fill: hollow, open: [+y], jitter: 0.1}"),
                "bad.yaml:11: bodies[1].jitter", "not walls");
+  expect_error(with_line(9,
+                         "  - {name: water, material: water, shape: box, min: [0.0, 0.0], "
+                         "max: [0.3, 0.2], jitter_seed: 3}"),
+               "bad.yaml:9: bodies[0].jitter_seed", "is for a body with jitter");
 }
 
 TEST(SceneErrors, SurfaceTensionValues) {

@@ -120,8 +120,9 @@ TEST(AllocationCounter, SeesAnAllocation) {
 //  - the vessel (l0 = 1.5 mm): the elastic wall with its sub-steps, blood, the jaw's contact,
 //    the inlet and the outlet;
 //  - the 2D bubble: two fluids, surface tension and the capillary pressure's second solve;
-//  - the spinnability block: the viscoelastic effect (log-conformation), surface tension and
-//    two moving grips. The grips part for as long as it runs, so the neighbour grid keeps
+//  - the spinnability block: the viscoelastic effect (log-conformation, the traction-free
+//    surface pressure), surface tension, particle shifting, the wall push-out and two moving
+//    grips. The grips part for as long as it runs, so the neighbour grid keeps
 //    growing; its cell table grows geometrically (doubling), and one of the counted steps is
 //    allowed to grow it (measured: one 520-byte allocation in NeighborSearch::build).
 struct SceneCase {
