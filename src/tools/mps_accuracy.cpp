@@ -806,7 +806,10 @@ Setting thread_reference_setting() {
 
 std::vector<Setting> thread_dials() {
   std::vector<Setting> t;
-  for (double l0 : {0.0016, 0.0014, 0.0012}) {
+  // 14 mm / l0 particles across the block: 8, 10, 12 (the reference: 14). A spacing that does
+  // not divide the block (1.6 or 1.2 mm) loses the lattice layers the cups' walls leave no room
+  // for, and changes the geometry with it (1.2 mm: 1,088 fluid particles, not 1,728).
+  for (double l0 : {0.00175, 0.0014, 0.014 / 12.0}) {
     Setting s = thread_baseline();
     s.spacing = l0;
     t.push_back(on_dial(s, "spacing", fmt(l0)));
