@@ -7,6 +7,9 @@
 # apart after 0.5 s); scripts/spinnability_table.py runs the chapter's speeds for each model
 # (Table 1) by overriding the keyframes. The model is Giesekus here; --set effects[1].model=larson
 # or ptt. README, "The spinnability scene", has every measurement behind the choices below.
+# Measured: at l0 = 1.4 mm (--set spacing=0.0014) the thread necks to 1-2 particles and breaks
+# at about 30 mm (Giesekus, 0.1 m/s: 29.6 mm); at this file's l0 = 1 mm it does not break within
+# the 50 mm pull (the finer the particles, the longer the thread).
 # The fluid (the chapter gives no parameters): a Boger fluid, a dilute long polymer in a viscous
 # solvent (e.g. polyisobutylene in polybutene), one fluid described by three models:
 #  - density 1000 kg/m^3; solvent mu_s = 2 Pa s (material viscosity is kinematic: 2e-3 m^2/s);
