@@ -5,7 +5,7 @@ for each constitutive model and pulling speed.
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
     /usr/bin/python3 scripts/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
         [--models giesekus larson ptt] [--speeds 0.018 0.068 0.100 0.140 0.180]
-        [--max-stretch 0.04] [--set KEY=VALUE ...] [--seeds N] [--docs [--docs-name NAME]]
+        [--max-stretch 0.05] [--set KEY=VALUE ...] [--seeds N] [--docs]
         [--replot]
 
 Each run is mps_run config/scenes/spinnability.yaml with the model and the grips' keyframes
@@ -18,10 +18,10 @@ Writes into DIR (default out/spinnability_table):
   table.md    the same as a Markdown table, with the chapter's Table 1 beside it
   table.png   stretch length at break against speed, one line per model (the chapter's dashed)
 --set passes further scene overrides to every run (mps_run --set), e.g. --set
-shifting.method=fickian bodies[0].jitter=0.02.
+effects[1].polymer_viscosity=20 effects[1].modulus=40.
 --seeds N runs each cell N times with the body's jitter_seed 0..N-1 (a thread breaks where the
 particles let it: one run is one sample) and reports the median and range.
---docs copies them to docs/spinnability_table.{csv,md,png} (--docs-name: another name); --replot rewrites table.md and
+--docs copies them to docs/spinnability_table.{csv,md,png}; --replot rewrites table.md and
 table.png from DIR/table.csv without running.
 The chapter's size is l0 = 1 mm (2,744 fluid particles); the default spacing is 1.4 mm (1,000
 fluid particles), coarser to keep 15 runs within minutes on two cores.
@@ -171,14 +171,12 @@ def main():
     ap.add_argument("--models", nargs="+", default=["giesekus", "larson", "ptt"])
     ap.add_argument("--speeds", nargs="+", type=float,
                     default=[0.018, 0.068, 0.100, 0.140, 0.180])
-    ap.add_argument("--max-stretch", type=float, default=0.04, help="m")
+    ap.add_argument("--max-stretch", type=float, default=0.05, help="m (the scene pulls 50 mm)")
     ap.add_argument("--set", nargs="+", default=[], metavar="KEY=VALUE",
                     help="further scene overrides for every run")
     ap.add_argument("--seeds", type=int, default=1,
                     help="runs per cell, jitter seeds 0..N-1 (the scene's body needs a jitter)")
     ap.add_argument("--docs", action="store_true")
-    ap.add_argument("--docs-name", default="spinnability_table",
-                    help="--docs writes docs/NAME.{csv,md,png}")
     ap.add_argument("--replot", action="store_true")
     args = ap.parse_args()
     names = ["model", "speed_m_s", "seed", "stretch_mm", "break_time_s", "wall_s", "status"]
@@ -207,7 +205,7 @@ def finish(rows, args):
     if args.docs:
         for ext in ("csv", "md", "png"):
             shutil.copy(os.path.join(args.out, f"table.{ext}"),
-                        os.path.join(ROOT, "docs", f"{args.docs_name}.{ext}"))
+                        os.path.join(ROOT, "docs", f"spinnability_table.{ext}"))
 
 
 if __name__ == "__main__":
