@@ -1,7 +1,7 @@
 <!-- The spinnability scene (section 5, Fig. 7-9: a viscoelastic block between two grips pulled
      apart stretches into a thread, thins and breaks) in mps_sim_node, the grips driven by the
      shipped recorded trajectory (spinnability_grips_topic.bag or, with pose_source:=tf,
-     spinnability_grips_tf.bag: 0.1 m/s apart for 0.5 s, as the scene's own keyframes). The break
+     spinnability_grips_tf.bag: 0.1 m/s apart for 1 s, as the scene's own keyframes). The break
      comes as the thread_broke event (its value: the stretch). Everything else as tool_press.launch:
 
        roslaunch mps_sim spinnability.launch                 lock-step (default: the 3D scene runs

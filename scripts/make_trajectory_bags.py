@@ -31,7 +31,7 @@ Trajectories 1 and 2 move one tool up and down at fixed x and z, identity orient
    `grip_left_link`, `grip_right_link`), pulled apart along x at 0.1 m/s (each at 0.05 m/s), as the
    scene's own keyframes do; the right grip is turned 180 degrees about z:
 
-    0.0-0.5 s  pull     x -+0.00705 -> -+0.03205 (50 mm apart more)
+    0.0-1.0 s  pull     x -+0.00705 -> -+0.05705 (100 mm apart more)
 
    spinnability_grips_topic.bag: PoseStamped on /tools/grip_left/pose and /tools/grip_right/pose.
    spinnability_grips_tf.bag:    /tf with both children in one message per sample.
@@ -115,9 +115,9 @@ BAGS = {
                              (0.7, 0.009)])],
     "spinnability_grips": [
         Trajectory("grip_left", "grip_left_link", [(0.0, (-0.00705, 0.0, 0.0)),
-                                                   (0.5, (-0.03205, 0.0, 0.0))]),
+                                                   (1.0, (-0.05705, 0.0, 0.0))]),
         Trajectory("grip_right", "grip_right_link", [(0.0, (0.00705, 0.0, 0.0)),
-                                                     (0.5, (0.03205, 0.0, 0.0))], TURNED)],
+                                                     (1.0, (0.05705, 0.0, 0.0))], TURNED)],
     "aorta_tools": [
         vertical("arch_pusher", "arch_pusher_link", 0.0, 0.0, AORTA_ARCH_KEYS),
         Trajectory("side_pusher", "side_pusher_link",

@@ -3,13 +3,13 @@
 # the fluid stretches into a thread, thins until a few particles form the neck, breaks
 # (thread_break: event thread_broke with the stretch length), and both halves shrink back.
 # 2,744 fluid particles (a 14 mm cube, l0 = 1 mm) as in the chapter; the grips have 4,440
-# particles (the chapter: 5,007). The grips separate at 0.1 m/s (each moves at 0.05 m/s, 50 mm
-# apart after 0.5 s); scripts/spinnability_table.py runs the chapter's speeds for each model
+# particles (the chapter: 5,007). The grips separate at 0.1 m/s (each moves at 0.05 m/s, 100 mm
+# apart after 1 s); scripts/spinnability_table.py runs the chapter's speeds for each model
 # (Table 1) by overriding the keyframes. The model is Giesekus here; --set effects[1].model=larson
 # or ptt. README, "The spinnability scene", has every measurement behind the choices below.
-# Measured: at l0 = 1.4 mm (--set spacing=0.0014) the thread necks to 1-2 particles and breaks
-# at about 30 mm (Giesekus, 0.1 m/s: 29.6 mm); at this file's l0 = 1 mm it does not break within
-# the 50 mm pull (the finer the particles, the longer the thread).
+# Measured (Giesekus): at this file's l0 = 1 mm the thread necks to 1-2 particles and breaks at
+# 71.9 mm (0.72 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles,
+# the longer the thread).
 # The fluid (the chapter gives no parameters): a Boger fluid, a dilute long polymer in a viscous
 # solvent (e.g. polyisobutylene in polybutene), one fluid described by three models:
 #  - density 1000 kg/m^3; solvent mu_s = 2 Pa s (material viscosity is kinematic: 2e-3 m^2/s);
@@ -35,7 +35,7 @@
 name: spinnability
 dimension: 3
 spacing: 0.001
-duration: 0.5
+duration: 1.0
 time_step: {mode: adaptive, max_dt: 0.001, courant: 0.2}
 pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-6, surface_detector: occupancy,
            clamp_negative: false, minimum_pressure_gradient: false, source: mixed,
@@ -56,7 +56,7 @@ tools:
     layers: 3
     pose: {position: [-0.00705, 0.0, 0.0]}
     trajectory:
-      - {t: 0.5, position: [-0.03205, 0.0, 0.0]}
+      - {t: 1.0, position: [-0.05705, 0.0, 0.0]}
   - name: grip_right
     frame: grip_right_link
     material: steel
@@ -64,7 +64,7 @@ tools:
     layers: 3
     pose: {position: [0.00705, 0.0, 0.0], orientation: [0.0, 0.0, 1.0, 0.0]}
     trajectory:
-      - {t: 0.5, position: [0.03205, 0.0, 0.0], orientation: [0.0, 0.0, 1.0, 0.0]}
+      - {t: 1.0, position: [0.05705, 0.0, 0.0], orientation: [0.0, 0.0, 1.0, 0.0]}
 effects:
   - {type: viscosity}
   - {type: viscoelasticity, model: giesekus, relaxation_time: 0.5, polymer_viscosity: 10.0,

@@ -43,9 +43,9 @@
 //                   2 ms after the thread_broke event: relative error of the stretch length at
 //                   break (and so of the break time) against a run at l0 = 1 mm; dials of its own
 //                   (thread_dials(): spacing, and max_dt under the adaptive step's viscous limit);
-//                   not in --quick (the reference takes about seven minutes). At l0 = 1 mm the
-//                   shipped thread does not break within the run (0.6 s; the grips stop at
-//                   50 mm): its rows then say "reference unbroken" and give their own stretch.
+//                   not in --quick (the reference takes about ten minutes). Where the reference
+//                   does not break within the run (0.8 s), the rows say "reference unbroken"
+//                   and give their own stretch.
 //   thread_force    the same scene to 0.15 s: relative error of the mean axial force on the
 //                   right grip over t in [0.05, 0.15] s against the run at l0 = 1 mm; the same
 //                   dials; not in --quick.
@@ -783,8 +783,8 @@ Outcome bubble_burst(const Setting& s, Context& ctx) {
 // problem carries both (its reference names both values). Giesekus, the scene as shipped; each
 // run stops 2 ms after the break. Dials of its own (thread_dials(): spacing at the scene's
 // adaptive step, and max_dt at l0 = 1.4 mm). The CSV's dt is the mean step the run took
-// (Outcome::dt). Not in --quick: the reference takes about seven minutes on one thread.
-constexpr double kThreadDuration = 0.6;  // s: a run that has not broken by then has failed
+// (Outcome::dt). Not in --quick: the reference takes about ten minutes on one thread.
+constexpr double kThreadDuration = 0.8;  // s: a run that has not broken by then has failed
 constexpr double kThreadPull = 0.1;      // m/s, the grips' speed apart (the scene's keyframes)
 
 // The scene's own step (adaptive: Courant 0.2, max_dt 1 ms) and PPE (cg + jacobi, 1e-6).
@@ -866,7 +866,7 @@ Outcome thread_break(const Setting& setting, Context& ctx) {
                                     fmt(1e3 * b.stretch, "%.4g") + " mm"
                               : "this run did not break";
   if (!std::isfinite(ref.stretch)) {
-    // At the chapter's l0 the traction-free thread outlasts the pull: no break to compare with.
+    // No break to compare with (a thread that outlasts the run).
     o.reference = "refined run l0=0.001 did not break within " + fmt(kThreadDuration) + " s" +
                   (ref_run.summary.failure.empty() ? "" : " (" + ref_run.summary.failure + ")") +
                   "; " + own;
