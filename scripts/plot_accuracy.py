@@ -5,8 +5,8 @@
                                               [--cost wall|cpu]
 
 One panel per problem, log axes, points coloured by dial (spacing, dt, solver, tolerance) and
-labelled with the dial value (radii and method variants too). The Pareto front (the lowest error reachable for a given cost) is
-drawn as a step line through the non-dominated points. Failed runs are listed in their panel.
+labelled with the dial value (radii and method variants too). The Pareto front (the lowest error
+reachable for a given cost) is drawn as a step line through the non-dominated points. Failed runs are listed in their panel.
 Needs matplotlib and numpy (Debian's /usr/bin/python3 has both).
 """
 import argparse
