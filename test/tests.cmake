@@ -96,13 +96,15 @@ mps_add_test(stability_bubble stability test/stability/bubble_test.cpp TIMEOUT 3
 mps_add_test(stability_vessel_hard_cases stability test/stability/vessel_hard_cases_test.cpp TIMEOUT 600)
 mps_add_test(stability_vessel_rupture stability test/stability/vessel_rupture_test.cpp TIMEOUT 120)
 mps_add_test(stability_spinnability stability test/stability/spinnability_test.cpp TIMEOUT 400)
+mps_add_test(stability_viscoelastic_channel stability test/stability/viscoelastic_channel_test.cpp
+  TIMEOUT 300)
 mps_add_test(stability_cut_at_peak_pressure stability test/stability/cut_at_peak_pressure_test.cpp
   TIMEOUT 120)
 mps_add_test(stability_pulsatile_long_run stability test/stability/pulsatile_long_run_test.cpp
   TIMEOUT 900)
 mps_add_test(stability_aorta stability test/stability/aorta_test.cpp TIMEOUT 600)
 foreach(t stability_vessel_hard_cases stability_vessel_rupture stability_cut_at_peak_pressure
-    stability_pulsatile_long_run)
+    stability_pulsatile_long_run stability_viscoelastic_channel)
   if(TARGET ${t})
     set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()

@@ -175,12 +175,22 @@ CollisionSettings read_collision(const ParamReader& r) {
 }
 
 // shifting: {method: none | fickian, coefficient: A, max_shift: l0, free_surface: true,
-// fields: [...]} (particle_shifting.hpp). The default fields are the polymer stress and its log
-// conformation, those a viscoelastic fluid carries.
+// fields: [...]} (particle_shifting.hpp). The default fields are the state a viscoelastic fluid
+// integrates: the polymer stress, or in the log-conformation formulation its log conformation
+// only (tau is derived from psi; a Taylor step of tau's own components can leave the cone of
+// positive-definite tensors, which is the point of integrating psi).
 ShiftingSettings read_shifting(const ParamReader& r) {
   ShiftingSettings s;
-  for (const char* f : ViscoelasticStress::kFields) s.fields.emplace_back(f);
-  for (const char* f : ViscoelasticStress::kLogFields) s.fields.emplace_back(f);
+  bool log_conformation = false;
+  for (const auto& e : r.sequence("effects")) {
+    log_conformation = log_conformation || (e.text("type", "") == "viscoelasticity" &&
+                                            e.text("formulation", "") == "log_conformation");
+  }
+  if (log_conformation) {
+    for (const char* f : ViscoelasticStress::kLogFields) s.fields.emplace_back(f);
+  } else {
+    for (const char* f : ViscoelasticStress::kFields) s.fields.emplace_back(f);
+  }
   if (!r.has("shifting")) return s;
   const ParamReader p = r.child("shifting");
   p.expect_keys({"method", "coefficient", "max_shift", "free_surface", "fields"});

@@ -193,10 +193,21 @@ void ViscoelasticStress::load_state(const Particles& p, const Fields& tau, const
   tau_.resize(n);
   next_.resize(n);
   if (log) psi_.resize(n);
+    // In the log-conformation formulation tau_i comes from psi_i, never from the tau fields: those
+    // are an output, and a particle shift's Taylor step (particle_shifting.hpp) extrapolates each
+    // field on its own, which keeps psi a valid logarithm but can make tau indefinite (measured in
+    // stability_hard_cases' viscoelastic channel: with tau read back, the log run blew up too).
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    tau_[i] = carries(p, i) ? tensor(tau, i) : Mat3::Zero();
-    if (log) psi_[i] = carries(p, i) ? tensor(psi, i) : Mat3::Zero();
+    if (!carries(p, i)) {
+      tau_[i] = Mat3::Zero();
+      if (log) psi_[i] = Mat3::Zero();
+    } else if (log) {
+      psi_[i] = tensor(psi, i);
+      tau_[i] = stress_from_log_conformation(*model_, psi_[i]);
+    } else {
+      tau_[i] = tensor(tau, i);
+    }
   }
   if (artificial_stress_ <= 0.0) return;
   tensile_.resize(n);
