@@ -13,9 +13,10 @@ Reads the run's PVD series (frames/frame_*.vtu) and RUN_DIR/events.csv and write
                    by default the first frame, two frames before the break, the frame after it
                    and the last frame, each titled with its time.
   DIR/thread_<t>.png  one picture per snapshot.
-  DIR/neck.png     the thinnest slab of the thread (l0 wide, anywhere between the grips'
-                   rims): its number of fluid particles and its radius (the largest distance
-                   from the x axis) against time, the break marked.
+  DIR/neck.png     the thread's neck against the stretch (the time times the scene's pull
+                   speed, 0.1 m/s): the probe neck_area of RUN_DIR/probes.csv (the least cross-section
+                   of the fluid between the grips, sim/probes.cpp), with the radius of a round
+                   thread of that area on the right, the break marked.
 DIR defaults to RUN_DIR.
 """
 import argparse
@@ -30,7 +31,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mps_output import KIND_FLUID, read_frames, read_vtu  # noqa: E402
+from mps_output import KIND_FLUID, read_csv, read_frames, read_vtu  # noqa: E402
+
+PULL_SPEED = 0.1  # m/s: the shipped scene's grips part at this speed
 
 
 def read_series(run_dir):
@@ -57,23 +60,6 @@ def spacing_of(frame):
     pos = frame["position"][frame["kind"] == KIND_FLUID][:200]
     d = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
     return float(d[d > 0].min())
-
-
-def neck(frame, l0):
-    """(particles, radius) of the thinnest slab of the thread: of the slabs l0 wide between the
-    grips' rims (the innermost tool particles on either side of x = 0), the one with the fewest
-    fluid particles, and the largest distance of those from the x axis (0 when it is empty)."""
-    pos = frame["position"]
-    fluid = pos[frame["kind"] == KIND_FLUID]
-    tools = pos[frame["kind"] != KIND_FLUID]
-    left, right = tools[tools[:, 0] < 0, 0].max(), tools[tools[:, 0] > 0, 0].min()
-    best = None
-    for x in np.arange(left + 0.5 * l0, right - 0.5 * l0 + 1e-12, 0.5 * l0):
-        cut = fluid[np.abs(fluid[:, 0] - x) < 0.5 * l0]
-        r = float(np.hypot(cut[:, 1], cut[:, 2]).max()) if len(cut) else 0.0
-        if best is None or len(cut) < best[0]:
-            best = (len(cut), r)
-    return best if best else (0, 0.0)
 
 
 def draw(ax, frame, vmax, slab):
@@ -139,20 +125,26 @@ def main():
     fig.suptitle(f"{os.path.basename(os.path.normpath(args.run_dir))}: {head}", fontsize=10)
     fig.savefig(os.path.join(out, "thread.png"), dpi=110)
     print(f"wrote {out}/thread.png ({len(picks)} snapshots; {head})")
-    necks = [neck(f, l0) for f in frames]
+    probes = read_csv(os.path.join(args.run_dir, "probes.csv"))
+    if "neck_area" not in probes:
+        print("no neck_area column in probes.csv: neck.png not written")
+        return
+    stretch = 1e3 * PULL_SPEED * probes["time"]
+    area = 1e6 * probes["neck_area"]
     fig, ax = plt.subplots(figsize=(6, 3.2))
-    ax.plot(times, [n for n, _ in necks], "o-", ms=3, label="fluid particles in the slab")
-    rax = ax.twinx()
-    rax.plot(times, [1e3 * r for _, r in necks], "s-", ms=2, color="tab:green", alpha=0.6)
-    rax.set_ylabel("its radius (mm)", color="tab:green")
+    ax.plot(stretch, area, "-", lw=1.2)
+    rax = ax.secondary_yaxis("right", functions=(lambda a: np.sqrt(np.maximum(a, 0) / np.pi),
+                                                 lambda r: np.pi * r * r))
+    rax.set_ylabel("radius of a round thread (mm)")
     if broke:
-        ax.axvline(broke[0], color="tab:red", ls="--",
+        ax.axvline(1e3 * broke[1], color="tab:red", ls="--",
                    label=f"thread_broke (stretch {1e3 * broke[1]:.1f} mm)")
-    ax.legend(fontsize=8)
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("particles in the thinnest slab")
-    ax.set_title("neck: the thinnest slab (l0 wide) between the grips", fontsize=9)
-    ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    ax.set_xlabel("stretch (mm)")
+    ax.set_ylabel("neck area (mm²)")
+    ax.set_yscale("log")
+    ax.set_title("the neck: the least cross-section of the fluid between the grips", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "neck.png"), dpi=110)
     print(f"wrote {out}/neck.png")

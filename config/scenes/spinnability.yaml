@@ -8,8 +8,8 @@
 # (Table 1) by overriding the keyframes. The model is Giesekus here; --set effects[1].model=larson
 # or ptt. README, "The spinnability scene", has every measurement behind the choices below.
 # Measured (Giesekus): at this file's l0 = 1 mm the thread necks to 1-2 particles and breaks at
-# 71.9 mm (0.72 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles,
-# the longer the thread).
+# 69.5 mm (0.695 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles, the
+# longer the thread down to l0 = 1.17 mm; from there it settles at 60-70 mm).
 # The fluid (the chapter gives no parameters): a Boger fluid, a dilute long polymer in a viscous
 # solvent (e.g. polyisobutylene in polybutene), one fluid described by three models:
 #  - density 1000 kg/m^3; solvent mu_s = 2 Pa s (material viscosity is kinematic: 2e-3 m^2/s);
@@ -76,5 +76,6 @@ probes:
   - {type: min_coordinate, name: thread_min_x, material: polymer, axis: x}
   - {type: max_coordinate, name: thread_max_x, material: polymer, axis: x}
   - {type: tool_wrench, name: grip_right, tool: grip_right}
+  - {type: neck_area, name: neck_area, material: polymer, tools: [grip_left, grip_right]}
   - {type: particle_count, name: polymer_particles, material: polymer}
 output: {frame_interval: 0.01, vtu: true, probe_every: 10}

@@ -9,6 +9,7 @@
 #include "mps_sim/effects/bubble_watch.hpp"
 #include "mps_sim/effects/inflow_outflow.hpp"
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/sim/tool_set.hpp"
 
 namespace mps {
 
@@ -197,6 +198,65 @@ class ToolWrench : public Probe {
   int d_;
 };
 
+// The thread's neck (the spinnability scene): the least cross-section of a fluid between two
+// tools. Along the axis from tool a's frame origin to tool b's, each of the material's particles
+// spreads its volume l0^d over a triangle 2 l0 wide (area 1 per unit length, linear
+// cloud-in-cell), and the fluid's cross-section A(s) is the sum, sampled every l0 / 4 from the
+// fluid's first particle to its last (within the two origins); the least sample is the neck area
+// (m^2 in 3D, m in 2D). The triangles of layers l0 apart add up to 1 everywhere between them, so
+// a lattice block gives its exact cross-section (unit_thread_break) and the measure changes
+// smoothly as the particles move (a box window instead counts whole layers: +-1 layer in 2). A
+// gap of 2 l0 or more between two parts gives 0; inside a cup-shaped grip A is the fluid the cup
+// holds. NaN when the fluid is shorter than l0 / 4.
+class NeckArea : public Probe {
+ public:
+  NeckArea(std::string name, Index material, int tool_a, int tool_b)
+      : name_(std::move(name)), material_(material), tool_a_(tool_a), tool_b_(tool_b) {}
+  std::vector<std::string> columns() const override { return {name_}; }
+  void sample(const World& w, const Stepper&, const StepReport&,
+              std::vector<double>& out) const override {
+    const auto& p = w.particles;
+    const Vec3 origin = w.tools.tool(tool_a_).pose.position;
+    const Vec3 to_b = w.tools.tool(tool_b_).pose.position - origin;
+    const Vec3 axis = to_b.normalized();
+    const auto along = [&](std::size_t i) { return (p.position[i] - origin).dot(axis); };
+    const auto in_fluid = [&](std::size_t i) {
+      return p.material[i] == material_ && moves_freely(p.kind[i]);
+    };
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (in_fluid(i)) lo = std::min(lo, along(i)), hi = std::max(hi, along(i));
+    }
+    lo = std::max(lo, 0.0), hi = std::min(hi, to_b.norm());
+    const double l0 = w.spacing;
+    const double step = 0.25 * l0;
+    if (!(hi - lo >= step)) {
+      out.push_back(std::nan(""));
+      return;
+    }
+    const auto samples = static_cast<std::ptrdiff_t>(std::floor((hi - lo) / step)) + 1;
+    area_.assign(static_cast<std::size_t>(samples), 0.0);
+    const double volume_per_length = std::pow(l0, w.dimension()) / l0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!in_fluid(i)) continue;
+      const double s = along(i) - lo;
+      const auto first = std::max<std::ptrdiff_t>(0, std::ceil((s - l0) / step));
+      const auto last = std::min<std::ptrdiff_t>(samples - 1, std::floor((s + l0) / step));
+      for (std::ptrdiff_t k = first; k <= last; ++k) {
+        area_[k] += volume_per_length * std::max(0.0, 1.0 - std::abs(s - k * step) / l0);
+      }
+    }
+    out.push_back(*std::min_element(area_.begin(), area_.end()));
+  }
+
+ private:
+  std::string name_;
+  Index material_;
+  int tool_a_, tool_b_;
+  mutable std::vector<double> area_;  // scratch: A at the samples
+};
+
 // The largest displacement |x - x0| of a material's particles from where the scene put them (the
 // peak deflection of a vessel wall), or with an axis the largest |x - x0| along it (a bulge).
 class MaxDisplacement : public Probe {
@@ -381,6 +441,17 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pi
     if (k < 0) p.fail("tool", "unknown tool '" + tool + "'");
     return std::make_unique<ToolWrench>(name, k, d);
   }
+  if (type == "neck_area") {
+    p.expect_keys({"type", "name", "material", "tools"});
+    const auto tools = p.names("tools");
+    if (tools.size() != 2) p.fail("tools", "expected the two tools that hold the thread");
+    int index[2];
+    for (int k = 0; k < 2; ++k) {
+      index[k] = w.tools.find(tools[k]);
+      if (index[k] < 0) p.fail("tools", "unknown tool '" + tools[k] + "'");
+    }
+    return std::make_unique<NeckArea>(name, material_of(p, w, true), index[0], index[1]);
+  }
   if (type == "leaked_volume") {
     return effect_value<Bleeding>(p, pipeline, type, "bleeding",
                                   [](const Bleeding& e) { return e.leaked_volume(); });
@@ -389,7 +460,8 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pi
          "unknown probe type '" + type +
              "' (expected max_coordinate, min_coordinate, centroid, pressure_at, kinetic_energy, "
              "max_density_error, particle_count, max_displacement, tool_wrench, leaked_volume, "
-             "mean_velocity, aspect_ratio, bubble_air, inflow_volume or outflow_volume)");
+             "mean_velocity, aspect_ratio, bubble_air, inflow_volume, outflow_volume or "
+             "neck_area)");
 }
 
 }  // namespace mps

@@ -46,9 +46,12 @@
 //                   not in --quick (the reference takes about ten minutes). Where the reference
 //                   does not break within the run (0.8 s), the rows say "reference unbroken"
 //                   and give their own stretch.
-//   thread_force    the same scene to 0.15 s: relative error of the mean axial force on the
+//   thread_force    the same scene to 0.3 s: relative error of the mean axial force on the
 //                   right grip over t in [0.05, 0.15] s against the run at l0 = 1 mm; the same
 //                   dials; not in --quick.
+//   thread_neck     the same runs: relative error of the mean neck area (the least cross-section
+//                   of the thread, the neck_area probe) over t in [0.1, 0.3] s (a stretch of
+//                   10-30 mm); not in --quick.
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
@@ -883,40 +886,59 @@ Outcome thread_break(const Setting& setting, Context& ctx) {
   return o;
 }
 
-// (g) The thread's tension: the mean axial force on the right grip over t in [0.05, 0.15] s
-// (a stretch of 5-15 mm, the thread whole in every run), against the same at l0 = 1 mm. Same
-// scene and dials as thread_break; each run stops at 0.15 s.
+// (g) The thread's tension and its neck, from one run of the same scene to 0.3 s (a stretch of
+// 30 mm) per setting, against the same at l0 = 1 mm, with the same dials as thread_break:
+//  - thread_force: the mean axial force on the right grip over t in [0.05, 0.15] s (a stretch of
+//    5-15 mm, the thread whole in every run);
+//  - thread_neck: the mean neck area (the scene's neck_area probe: the least cross-section of the
+//    fluid between the grips) over t in [0.1, 0.3] s, a stretch of 10-30 mm, where the thread has
+//    necked from the block's 196 mm^2 to 40-15 mm^2 at l0 = 1 mm (0 once a coarse thread broke).
 constexpr double kThreadForceStart = 0.05, kThreadForceEnd = 0.15;  // s
+constexpr double kThreadNeckStart = 0.1, kThreadNeckEnd = 0.3;      // s
 
-double mean_grip_force(const Simulated& s) {
-  const std::size_t fx = column(s, "grip_right_fx");
+// The mean of a probe column over the rows with t in [start, end].
+double mean_over(const Simulated& s, const std::string& name, double start, double end) {
+  const std::size_t c = column(s, name);
   double sum = 0.0;
   long n = 0;
   for (const auto& row : s.rows) {
-    if (row[0] < kThreadForceStart - 1e-12) continue;
-    sum += row[fx];
+    if (row[0] < start - 1e-12 || row[0] > end + 1e-12) continue;
+    sum += row[c];
     ++n;
   }
   return n > 0 ? sum / double(n) : kNaN;
 }
 
-const Simulated& thread_force_run(const Setting& setting, Context& ctx) {
+const Simulated& thread_stretch_run(const Setting& setting, Context& ctx) {
   auto ov = setting.overrides();
   ov.push_back("output.probe_every=5");
-  return cached_run(ctx, "/spinnability.yaml", ov, kThreadForceEnd);
+  return cached_run(ctx, "/spinnability.yaml", ov, kThreadNeckEnd);
+}
+
+// Relative error of the mean of `name` over [start, end] against the run at l0 = 1 mm.
+Outcome thread_mean(const Setting& setting, Context& ctx, const std::string& name, double start,
+                    double end, double unit, const std::string& what) {
+  const double ref =
+      mean_over(thread_stretch_run(thread_reference_setting(), ctx), name, start, end);
+  const Simulated& s = thread_stretch_run(setting, ctx);
+  Outcome o = finish(s, kThreadNeckEnd);
+  if (s.summary.steps > 0) o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
+  const double v = mean_over(s, name, start, end);
+  o.reference = "refined run l0=0.001 (" + fmt(unit * ref, "%.4g") + "); relative error of " +
+                what + " over t in [" + fmt(start) + ", " + fmt(end) + "] s (" +
+                fmt(unit * v, "%.4g") + " here)";
+  if (o.status == "ok") o.error = std::abs(v - ref) / std::abs(ref);
+  return o;
 }
 
 Outcome thread_force(const Setting& setting, Context& ctx) {
-  const double ref = mean_grip_force(thread_force_run(thread_reference_setting(), ctx));
-  const Simulated& s = thread_force_run(setting, ctx);
-  Outcome o = finish(s, kThreadForceEnd);
-  if (s.summary.steps > 0) o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
-  const double f = mean_grip_force(s);
-  o.reference = "refined run l0=0.001 (" + fmt(1e3 * ref, "%.4g") +
-                " mN); relative error of the mean axial grip force over t in [0.05, 0.15] s (" +
-                fmt(1e3 * f, "%.4g") + " mN here)";
-  if (o.status == "ok") o.error = std::abs(f - ref) / std::abs(ref);
-  return o;
+  return thread_mean(setting, ctx, "grip_right_fx", kThreadForceStart, kThreadForceEnd, 1e3,
+                     "the mean axial grip force (mN)");
+}
+
+Outcome thread_neck(const Setting& setting, Context& ctx) {
+  return thread_mean(setting, ctx, "neck_area", kThreadNeckStart, kThreadNeckEnd, 1e6,
+                     "the mean neck area (mm^2)");
 }
 
 struct Problem {
@@ -938,7 +960,8 @@ std::vector<Problem> problems() {
       {"bubble_rise", 0.2, &bubble_rise, &bubble_dials},
       {"bubble_burst", 0.2, &bubble_burst, &bubble_dials},
       {"thread_break", kThreadPull, &thread_break, &thread_dials},
-      {"thread_force", kThreadPull, &thread_force, &thread_dials}};
+      {"thread_force", kThreadPull, &thread_force, &thread_dials},
+      {"thread_neck", kThreadPull, &thread_neck, &thread_dials}};
 }
 
 // ---- main

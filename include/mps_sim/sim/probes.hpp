@@ -25,7 +25,9 @@ class Probe {
 // |x - x0| from the initial position), tool_wrench (tool), leaked_volume (the bleeding effect's
 // total leaked volume; needs that effect), mean_velocity (material; one column per axis),
 // aspect_ratio (material: sqrt of the largest over the smallest eigenvalue of the positions'
-// covariance), bubble_air (the air particles in the bubble; needs the bubble effect).
+// covariance), bubble_air (the air particles in the bubble; needs the bubble effect), neck_area
+// (material, tools [a, b]: the least cross-section of the fluid between the two tools, the thread's
+// neck; see NeckArea in the .cpp).
 std::unique_ptr<Probe> make_probe(const ParamReader& params, const World& world,
                                   const Pipeline& pipeline);
 
