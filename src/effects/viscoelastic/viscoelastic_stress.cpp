@@ -187,16 +187,17 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   largest_stress_ = largest;
 }
 
+// In the log-conformation formulation tau_i comes from psi_i, never from the tau fields: those are
+// an output, and a particle shift's Taylor step (particle_shifting.hpp) extrapolates each field on
+// its own, which keeps psi a valid logarithm but can make tau indefinite (measured on
+// config/scenes/viscoelastic_channel_2d.yaml at lambda = 3 s: with tau read back, the log run blew
+// up too).
 void ViscoelasticStress::load_state(const Particles& p, const Fields& tau, const Fields& psi) {
   const auto n = static_cast<Index>(p.size());
   const bool log = formulation_ == Formulation::LogConformation;
   tau_.resize(n);
   next_.resize(n);
   if (log) psi_.resize(n);
-    // In the log-conformation formulation tau_i comes from psi_i, never from the tau fields: those
-    // are an output, and a particle shift's Taylor step (particle_shifting.hpp) extrapolates each
-    // field on its own, which keeps psi a valid logarithm but can make tau indefinite (measured in
-    // stability_hard_cases' viscoelastic channel: with tau read back, the log run blew up too).
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!carries(p, i)) {
