@@ -31,4 +31,16 @@ std::vector<char> listed_fluids(const ParamReader& params, const World& world,
   return listed;
 }
 
+std::array<int, 2> tool_pair_named_by(const ParamReader& params, const World& world,
+                                      const std::string& key) {
+  const auto tools = params.names(key);
+  if (tools.size() != 2) params.fail(key, "expected the two tools that hold the thread");
+  std::array<int, 2> index{};
+  for (int k = 0; k < 2; ++k) {
+    index[k] = world.tools.find(tools[k]);
+    if (index[k] < 0) params.fail(key, "unknown tool '" + tools[k] + "'");
+  }
+  return index;
+}
+
 }  // namespace mps

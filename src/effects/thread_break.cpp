@@ -1,6 +1,5 @@
 #include "mps_sim/effects/thread_break.hpp"
 
-
 #include "mps_sim/effects/material_keys.hpp"
 
 namespace mps {
@@ -8,13 +7,7 @@ namespace mps {
 std::unique_ptr<Effect> ThreadBreak::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "material", "tools", "reach"});
   const Index material = fluid_named_by(params, world, "material");
-  const auto tools = params.names("tools");
-  if (tools.size() != 2) params.fail("tools", "expected the two tools that hold the thread");
-  int index[2];
-  for (int k = 0; k < 2; ++k) {
-    index[k] = world.tools.find(tools[k]);
-    if (index[k] < 0) params.fail("tools", "unknown tool '" + tools[k] + "'");
-  }
+  const auto index = tool_pair_named_by(params, world, "tools");
   const double reach = params.positive("reach", 3.0) * world.spacing;
   const double separation =
       (world.tools.tool(index[1]).pose.position - world.tools.tool(index[0]).pose.position).norm();

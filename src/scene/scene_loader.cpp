@@ -12,7 +12,6 @@
 #include <unordered_set>
 
 #include "mps_sim/effects/gravity.hpp"
-#include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
@@ -175,22 +174,10 @@ CollisionSettings read_collision(const ParamReader& r) {
 }
 
 // shifting: {method: none | fickian, coefficient: A, max_shift: l0, free_surface: true,
-// fields: [...]} (particle_shifting.hpp). The default fields are the state a viscoelastic fluid
-// integrates: the polymer stress, or in the log-conformation formulation its log conformation
-// only (tau is derived from psi; a Taylor step of tau's own components can leave the cone of
-// positive-definite tensors, which is the point of integrating psi).
+// fields: [...]} (particle_shifting.hpp). Without `fields` the shift carries the effects' own
+// state (Effect::carried_fields: the polymer stress, or its log conformation).
 ShiftingSettings read_shifting(const ParamReader& r) {
   ShiftingSettings s;
-  bool log_conformation = false;
-  for (const auto& e : r.sequence("effects")) {
-    log_conformation = log_conformation || (e.text("type", "") == "viscoelasticity" &&
-                                            e.text("formulation", "") == "log_conformation");
-  }
-  if (log_conformation) {
-    for (const char* f : ViscoelasticStress::kLogFields) s.fields.emplace_back(f);
-  } else {
-    for (const char* f : ViscoelasticStress::kFields) s.fields.emplace_back(f);
-  }
   if (!r.has("shifting")) return s;
   const ParamReader p = r.child("shifting");
   p.expect_keys({"method", "coefficient", "max_shift", "free_surface", "fields"});
@@ -201,7 +188,7 @@ ShiftingSettings read_shifting(const ParamReader& r) {
   s.max_shift = p.positive("max_shift", s.max_shift);
   if (s.max_shift > 0.5) p.fail("max_shift", "must be <= 0.5 (in units of spacing)");
   s.free_surface = p.flag("free_surface", s.free_surface);
-  if (p.has("fields")) s.fields = p.names("fields");
+  if (p.has("fields")) s.fields = p.names("fields"), s.fields_from_effects = false;
   return s;
 }
 

@@ -8,8 +8,8 @@
 #include "mps_sim/effects/bleeding.hpp"
 #include "mps_sim/effects/bubble_watch.hpp"
 #include "mps_sim/effects/inflow_outflow.hpp"
+#include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/mps/kernel.hpp"
-#include "mps_sim/sim/tool_set.hpp"
 
 namespace mps {
 
@@ -443,13 +443,7 @@ std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pi
   }
   if (type == "neck_area") {
     p.expect_keys({"type", "name", "material", "tools"});
-    const auto tools = p.names("tools");
-    if (tools.size() != 2) p.fail("tools", "expected the two tools that hold the thread");
-    int index[2];
-    for (int k = 0; k < 2; ++k) {
-      index[k] = w.tools.find(tools[k]);
-      if (index[k] < 0) p.fail("tools", "unknown tool '" + tools[k] + "'");
-    }
+    const auto index = tool_pair_named_by(p, w, "tools");
     return std::make_unique<NeckArea>(name, material_of(p, w, true), index[0], index[1]);
   }
   if (type == "leaked_volume") {

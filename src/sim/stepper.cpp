@@ -28,13 +28,27 @@ PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
   return *this;
 }
 
+namespace {
+
+// The shifting settings with the fields it carries: the scene's list, or every effect's state.
+ShiftingSettings with_carried_fields(ShiftingSettings s, const Pipeline& pipeline) {
+  if (!s.fields_from_effects) return s;
+  s.fields.clear();
+  for (const auto& e : pipeline) {
+    for (auto& f : e->carried_fields()) s.fields.push_back(std::move(f));
+  }
+  return s;
+}
+
+}  // namespace
+
 Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
     : world_(world),
       pipeline_(std::move(pipeline)),
       settings_(std::move(settings)),
       solver_(make_pressure_solver(settings_.pressure)),
       surface_(make_surface_detector(settings_.pressure, world_)),
-      shifting_(settings_.shifting),
+      shifting_(with_carried_fields(settings_.shifting, pipeline_)),
       has_solids_(world_.count(ParticleKind::Solid) > 0),
       multiphase_(fluid_densities_differ(world_)),
       heaviest_fluid_(heaviest_fluid_density(world_)) {}

@@ -71,6 +71,9 @@ class Effect {
     (void)ctx;
     (void)events;
   }
+  // The scalar particle fields that hold this effect's state: a particle shift carries them to
+  // the particle's new place (mps/particle_shifting.hpp) unless the scene lists its own.
+  virtual std::vector<std::string> carried_fields() const { return {}; }
 };
 
 }  // namespace mps

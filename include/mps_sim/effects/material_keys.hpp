@@ -1,6 +1,8 @@
 #pragma once
 // Reading an effect's material keys, with the one-line errors every effect gives: "unknown
-// material 'x'" and "material 'x' is not a fluid" (or another behaviour), naming the key.
+// material 'x'" and "material 'x' is not a fluid" (or another behaviour), naming the key; and
+// the pair of tools that holds a thread ("unknown tool 'x'").
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,5 +19,8 @@ Index fluid_named_by(const ParamReader& params, const World& world, const std::s
 // Per material, 1 for the fluids listed under `key`; every fluid if the key is absent.
 std::vector<char> listed_fluids(const ParamReader& params, const World& world,
                                 const std::string& key);
+// The indices of the two tools that `key` lists (the thread_break effect, the neck_area probe).
+std::array<int, 2> tool_pair_named_by(const ParamReader& params, const World& world,
+                                      const std::string& key);
 
 }  // namespace mps

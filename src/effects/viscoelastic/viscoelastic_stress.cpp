@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/effects/viscoelastic/log_conformation.hpp"
@@ -287,6 +288,11 @@ void ViscoelasticStress::advance(Index i, const Mat3& grad_u, double dt) {
   // Stepper's checks catch and report (a guard that kept the old state was tried and dropped:
   // it hid the blow-up of a breaking thread).
   next_[i] = state;
+}
+
+std::vector<std::string> ViscoelasticStress::carried_fields() const {
+  const auto& names = formulation_ == Formulation::LogConformation ? kLogFields : kFields;
+  return {std::begin(names), std::end(names)};
 }
 
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {

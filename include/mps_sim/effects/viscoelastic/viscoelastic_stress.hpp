@@ -90,6 +90,9 @@ class ViscoelasticStress : public Effect {
   std::string name() const override { return "viscoelasticity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
   TimeStepLimit time_step_limit(const World& world) const override;
+  // The integrated state: tau, or psi alone in the log-conformation formulation (tau is derived
+  // from it; a Taylor step of tau's own components can leave the positive-definite cone).
+  std::vector<std::string> carried_fields() const override;
 
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
