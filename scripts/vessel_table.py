@@ -2,7 +2,11 @@
 """Table and plot of the vessel variants (scripts/vessel_variants.sh).
 
 For each variant directory under OUT (blood, elastic, empty) reads probes.csv and summary.yaml and
-writes OUT/table.csv, OUT/table.md and OUT/variants.png:
+writes OUT/table.csv, OUT/table.md and OUT/variants.png (with --docs also docs/vessel_variants.csv
+and docs/vessel_variants.png, and refreshes the table in docs/elasticity.md):
+
+    /usr/bin/python3 scripts/vessel_table.py [OUT] [--docs]
+
   peak wall deflection   the largest |x - x0| of any wall particle over the run (mm)
   hold deflection        its mean while the jaw holds still (t in [0.3, 0.4] s)
   hold bulge             the largest sideways (z) displacement of the wall in the hold: how far
@@ -14,9 +18,12 @@ writes OUT/table.csv, OUT/table.md and OUT/variants.png:
 import csv
 import math
 import os
+import shutil
+import subprocess
 import sys
 
 HOLD = (0.3, 0.4)
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def read_probes(path):
@@ -52,7 +59,9 @@ def analyse(directory):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "out/vessel_variants"
+    args = [a for a in sys.argv[1:] if a != "--docs"]
+    docs = len(args) < len(sys.argv) - 1
+    out = args[0] if args else "out/vessel_variants"
     variants = [v for v in ("elastic", "blood", "empty") if os.path.isfile(os.path.join(out, v, "probes.csv"))]
     if not variants:
         sys.exit(f"vessel_table: no variant results under {out}")
@@ -96,6 +105,10 @@ def main():
     a.set_title("Vessel pushed by the jaw: interior elastic, blood or empty (Fig. 10)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "variants.png"), dpi=110)
+    if docs:
+        shutil.copy(os.path.join(out, "table.csv"), os.path.join(ROOT, "docs", "vessel_variants.csv"))
+        shutil.copy(os.path.join(out, "variants.png"), os.path.join(ROOT, "docs", "vessel_variants.png"))
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "docs_tables.py")], check=True)
 
 
 if __name__ == "__main__":

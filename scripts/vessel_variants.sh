@@ -6,8 +6,10 @@
 #   empty    nothing inside (bodies[1] dropped)
 # Writes out/vessel_variants/<variant>/ (probes.csv, summary.yaml, and ParaView frames for the
 # blood variant), then table.csv, table.md and variants.png (deflection and jaw force against
-# time) in out/vessel_variants/. Extra arguments go to every mps_run (e.g. --duration 0.35, or
-# --set spacing=0.0015 for a quick coarse run). About 4 min per variant on 2 cores.
+# time) in out/vessel_variants/. A first argument --docs also copies the table and the plot to
+# docs/vessel_variants.{csv,png} and refreshes the table in docs/elasticity.md. Further arguments
+# go to every mps_run (e.g. --duration 0.35, or --set spacing=0.0015 for a quick coarse run).
+# About 4 min per variant on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${VESSEL_OUT:-out/vessel_variants}
@@ -15,6 +17,11 @@ export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 RUN=./build/devel/lib/mps_sim/mps_run
 [ -x "$RUN" ] || scripts/build.sh mps_run
 mkdir -p "$OUT"
+docs=()
+if [ "${1:-}" = "--docs" ]; then
+  docs=(--docs)
+  shift
+fi
 declare -A SETS=(
   [blood]=""
   [elastic]="--set bodies[1].material=filling"
@@ -27,4 +34,4 @@ for variant in blood elastic empty; do
   # shellcheck disable=SC2086  # SETS values are word lists
   "$RUN" config/scenes/vessel.yaml --out "$OUT/$variant" --quiet $frames ${SETS[$variant]} "$@"
 done
-/usr/bin/python3 scripts/vessel_table.py "$OUT"
+/usr/bin/python3 scripts/vessel_table.py "$OUT" "${docs[@]}"

@@ -1,0 +1,259 @@
+#!/usr/bin/python3
+"""Render the result files under docs/ into the Markdown pages that show them.
+
+Each table in a page sits between two markers; the opening one names the file and what to show:
+
+    <!-- table: docs/bench.csv columns=scene,spacing,particles:int,us_total headers="scene|l0 (m)|particles|µs per particle-step" -->
+    (generated: do not edit)
+    <!-- /table -->
+
+Options of a `table:` marker (values with spaces in double quotes):
+  columns=COL[:FMT],...   the CSV columns, in order (default: all). FMT: a number of significant
+                          digits (default 3), `int` (rounded, thousands separated), `pct` (x 100,
+                          with a % sign), `raw` (the text as written).
+  headers="A|B|..."       the header cells (default: the column names).
+  where=COL=V1|V2;COL2=V  keep only the rows whose COL is one of V1, V2 (and COL2 is V).
+  pivot=COL rows=COL value=COL[:FMT]
+                          one row per value of `rows`, one column per value of `pivot` (in the
+                          file's order); a cell is the `value` of its one row, or of several rows
+                          their median (min-max), with "k/n" added when only k of the n rows have
+                          a value. `headers` then names the `rows` column only.
+A `text:` marker (`<!-- text: docs/soak_summary.txt -->` ... `<!-- /text -->`) copies a text file
+verbatim into a fenced block.
+
+    /usr/bin/python3 scripts/docs_tables.py           # rewrite every table in README.md, docs/*.md
+    /usr/bin/python3 scripts/docs_tables.py --check   # exit 1 and show the diff if one is stale
+    /usr/bin/python3 scripts/docs_tables.py docs/performance.md   # one page
+
+Paths in markers are relative to the repository root. The commands that write the result files
+run this script after them (see each page); the CTest test docs_tables_fresh runs --check.
+Standard library only.
+"""
+import argparse
+import csv
+import difflib
+import glob
+import math
+import os
+import re
+import shlex
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BLOCK = re.compile(r"(<!-- (table|text): (.*?) -->\n)(.*?)(<!-- /\2 -->)", re.S)
+
+
+class MarkerError(Exception):
+    pass
+
+
+def parse_options(spec):
+    """'docs/x.csv a=1 b="c d"' -> ('docs/x.csv', {'a': '1', 'b': 'c d'})."""
+    words = shlex.split(spec)
+    if not words:
+        raise MarkerError("no file named")
+    options = {}
+    for word in words[1:]:
+        key, sep, value = word.partition("=")
+        if not sep:
+            raise MarkerError(f"option '{word}' is not key=value")
+        options[key] = value
+    return words[0], options
+
+
+def format_value(text, fmt):
+    """One CSV cell as shown in the table."""
+    text = text.strip()
+    if text == "":
+        return "–"
+    if fmt == "raw":
+        return text
+    try:
+        x = float(text)
+    except ValueError:
+        return text
+    if not math.isfinite(x):
+        return text
+    if fmt == "int":
+        return f"{round(x):,}"
+    if fmt == "pct":
+        return significant(100.0 * x, 3) + " %"
+    digits = int(fmt) if fmt else 3
+    if re.fullmatch(r"[+-]?\d+", text):  # an integer as written: a count, shown whole
+        return f"{int(text):,}"
+    return significant(x, digits)
+
+
+def significant(x, digits):
+    if x == 0:
+        return "0"
+    exponent = math.floor(math.log10(abs(x)))
+    if abs(round(x, digits - 1 - exponent)) >= 10 ** (exponent + 1):  # 9.996 -> 10.0
+        exponent += 1
+    if exponent >= 4 or exponent < -3:
+        mantissa = f"{x / 10 ** exponent:.{digits - 1}f}"
+        return f"{mantissa}e{exponent}"
+    rounded = round(x, digits - 1 - exponent)
+    if exponent >= digits - 1:
+        return f"{int(rounded):,}"
+    return f"{rounded:.{digits - 1 - exponent}f}"
+
+
+def column_specs(text):
+    specs = []
+    for item in text.split(","):
+        name, _, fmt = item.partition(":")
+        if name:
+            specs.append((name.strip(), fmt.strip()))
+    return specs
+
+
+def read_rows(path, options):
+    full = os.path.join(ROOT, path)
+    if not os.path.isfile(full):
+        raise MarkerError(f"{path}: no such file")
+    with open(full, newline="") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        names = reader.fieldnames or []
+    for condition in filter(None, options.get("where", "").split(";")):
+        column, sep, values = condition.partition("=")
+        if not sep or column not in names:
+            raise MarkerError(f"{path}: where '{condition}': no column '{column}'")
+        wanted = set(values.split("|"))
+        rows = [r for r in rows if r[column] in wanted]
+    if not rows:
+        raise MarkerError(f"{path}: no rows (where={options.get('where', '')})")
+    return rows, names
+
+
+def check_columns(path, names, specs):
+    for name, _ in specs:
+        if name not in names:
+            raise MarkerError(f"{path}: no column '{name}' (columns: {', '.join(names)})")
+
+
+def markdown(header, body):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cells) + " |" for cells in body]
+    return "\n".join(lines) + "\n"
+
+
+def plain_table(path, options):
+    rows, names = read_rows(path, options)
+    specs = column_specs(options.get("columns", ",".join(names)))
+    check_columns(path, names, specs)
+    header = options["headers"].split("|") if "headers" in options else [n for n, _ in specs]
+    if len(header) != len(specs):
+        raise MarkerError(f"{path}: {len(header)} headers for {len(specs)} columns")
+    body = [[format_value(r[n], fmt) for n, fmt in specs] for r in rows]
+    return markdown(header, body)
+
+
+def median(values):
+    values = sorted(values)
+    n = len(values)
+    return 0.5 * (values[(n - 1) // 2] + values[n // 2])
+
+
+def pivot_cell(rows, column, fmt):
+    texts = [r[column].strip() for r in rows]
+    if len(rows) == 1:
+        return format_value(texts[0], fmt)
+    values = sorted(float(t) for t in texts if t)
+    if not values:
+        return "–"
+    digits = int(fmt) if fmt.isdigit() else 3
+    cell = (f"{significant(median(values), digits)} "
+            f"({significant(values[0], digits)}-{significant(values[-1], digits)})")
+    if len(values) < len(rows):
+        cell += f", {len(values)}/{len(rows)}"
+    return cell
+
+
+def pivot_table(path, options):
+    rows, names = read_rows(path, options)
+    across, down = options["pivot"], options.get("rows", "")
+    value, _, fmt = options.get("value", "").partition(":")
+    check_columns(path, names, [(across, ""), (down, ""), (value, "")])
+    heads = list(dict.fromkeys(r[across] for r in rows))
+    keys = list(dict.fromkeys(r[down] for r in rows))
+    header = [options.get("headers", down)] + heads
+    body = []
+    for key in keys:
+        cells = [format_value(key, "raw")]
+        for head in heads:
+            group = [r for r in rows if r[down] == key and r[across] == head]
+            cells.append(pivot_cell(group, value, fmt) if group else "")
+        body.append(cells)
+    return markdown(header, body)
+
+
+def render(kind, spec):
+    path, options = parse_options(spec)
+    if kind == "text":
+        full = os.path.join(ROOT, path)
+        if not os.path.isfile(full):
+            raise MarkerError(f"{path}: no such file")
+        with open(full) as f:
+            text = f.read()
+        return "```\n" + text.rstrip("\n") + "\n```\n"
+    if "pivot" in options:
+        return pivot_table(path, options)
+    return plain_table(path, options)
+
+
+def refresh(page_text, page):
+    """The page with every block regenerated."""
+
+    def replace(match):
+        opening, kind, spec, _, closing = match.groups()
+        try:
+            return opening + render(kind, spec) + closing
+        except MarkerError as e:
+            raise MarkerError(f"{page}: {e}") from None
+
+    return BLOCK.sub(replace, page_text)
+
+
+def pages(arguments):
+    if arguments:
+        return arguments
+    found = [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
+    return [p for p in found if os.path.isfile(p)]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--check", action="store_true",
+                    help="change nothing; exit 1 if a page's table differs from its file")
+    ap.add_argument("pages", nargs="*", help="Markdown pages (default: README.md, docs/*.md)")
+    args = ap.parse_args()
+    stale = 0
+    for page in pages(args.pages):
+        with open(page) as f:
+            old = f.read()
+        rel = os.path.relpath(page, ROOT)
+        try:
+            new = refresh(old, rel)
+        except MarkerError as e:
+            sys.exit(f"docs_tables: {e}")
+        if new == old:
+            continue
+        if args.check:
+            stale += 1
+            sys.stdout.writelines(difflib.unified_diff(
+                old.splitlines(True), new.splitlines(True), rel + " (in the repository)",
+                rel + " (from its result files)"))
+        else:
+            with open(page, "w") as f:
+                f.write(new)
+            print(f"docs_tables: updated {rel}")
+    if stale:
+        print(f"docs_tables: {stale} page(s) out of date with their result files; run "
+              "/usr/bin/python3 scripts/docs_tables.py")
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
