@@ -21,7 +21,8 @@ Writes into DIR (default out/spinnability_table):
 effects[1].polymer_viscosity=20 effects[1].modulus=40.
 --seeds N runs each cell N times with the body's jitter_seed 0..N-1 (a thread breaks where the
 particles let it: one run is one sample) and reports the median and range.
---docs copies them to docs/spinnability_table.{csv,md,png}; --replot rewrites table.md and
+--docs copies them to docs/spinnability_table.{csv,md,png} and refreshes the table in
+docs/viscoelasticity.md (scripts/docs_tables.py); --replot rewrites table.md and
 table.png from DIR/table.csv without running.
 The chapter's size is l0 = 1 mm (2,744 fluid particles); the default spacing is 1.4 mm (1,000
 fluid particles), coarser to keep 15 runs within minutes on two cores.
@@ -206,6 +207,8 @@ def finish(rows, args):
         for ext in ("csv", "md", "png"):
             shutil.copy(os.path.join(args.out, f"table.{ext}"),
                         os.path.join(ROOT, "docs", f"spinnability_table.{ext}"))
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "docs_tables.py")],
+                       check=True)
 
 
 if __name__ == "__main__":
