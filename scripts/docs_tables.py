@@ -9,8 +9,9 @@ Each table in a page sits between two markers; the opening one names the file an
 
 Options of a `table:` marker (values with spaces in double quotes):
   columns=COL[:FMT],...   the CSV columns, in order (default: all). FMT: a number of significant
-                          digits (default 3), `int` (rounded, thousands separated), `pct` (x 100,
-                          with a % sign), `raw` (the text as written).
+                          digits (default 3; trailing zeros dropped), `int` (rounded, thousands
+                          separated), `pct` (x 100, with a % sign), `xK` (times K, e.g. x1000 for
+                          m -> mm), `raw` (the text as written).
   headers="A|B|..."       the header cells (default: the column names).
   where=COL=V1|V2;COL2=V  keep only the rows whose COL is one of V1, V2 (and COL2 is V).
   pivot=COL rows=COL value=COL[:FMT]
@@ -78,6 +79,8 @@ def format_value(text, fmt):
         return f"{round(x):,}"
     if fmt == "pct":
         return significant(100.0 * x, 3) + " %"
+    if fmt.startswith("x"):  # scaled: x1000 shows metres as mm
+        return significant(x * float(fmt[1:]), 3)
     digits = int(fmt) if fmt else 3
     if re.fullmatch(r"[+-]?\d+", text):  # an integer as written: a count, shown whole
         return f"{int(text):,}"
@@ -91,12 +94,17 @@ def significant(x, digits):
     if abs(round(x, digits - 1 - exponent)) >= 10 ** (exponent + 1):  # 9.996 -> 10.0
         exponent += 1
     if exponent >= 4 or exponent < -3:
-        mantissa = f"{x / 10 ** exponent:.{digits - 1}f}"
+        mantissa = trim(f"{x / 10 ** exponent:.{digits - 1}f}")
         return f"{mantissa}e{exponent}"
     rounded = round(x, digits - 1 - exponent)
     if exponent >= digits - 1:
         return f"{int(rounded):,}"
-    return f"{rounded:.{digits - 1 - exponent}f}"
+    return trim(f"{rounded:.{digits - 1 - exponent}f}")
+
+
+def trim(text):
+    """'1.50' -> '1.5', '2.00' -> '2'."""
+    return text.rstrip("0").rstrip(".") if "." in text else text
 
 
 def column_specs(text):
