@@ -11,7 +11,8 @@ Options of a `table:` marker (values with spaces in double quotes):
   columns=COL[:FMT],...   the CSV columns, in order (default: all). FMT: a number of significant
                           digits (default 3; trailing zeros dropped), `int` (rounded, thousands
                           separated), `pct` (x 100, with a % sign), `xK` (times K, e.g. x1000 for
-                          m -> mm), `raw` (the text as written).
+                          m -> mm), `pairs` ("a=1.23;b=4.5" as "a 1.2, b 4.5"), `raw` (the text
+                          as written).
   headers="A|B|..."       the header cells (default: the column names).
   where=COL=V1|V2;COL2=V  keep only the rows whose COL is one of V1, V2 (and COL2 is V).
   pivot=COL rows=COL value=COL[:FMT]
@@ -69,6 +70,9 @@ def format_value(text, fmt):
         return "–"
     if fmt == "raw":
         return text
+    if fmt == "pairs":  # "gravity=0.102;viscosity=0.169" -> "gravity 0.1, viscosity 0.17"
+        pairs = [p.partition("=") for p in text.split(";") if p]
+        return ", ".join(f"{k} {format_value(v, '2')}" for k, _, v in pairs)
     try:
         x = float(text)
     except ValueError:
@@ -82,7 +86,7 @@ def format_value(text, fmt):
     if fmt.startswith("x"):  # scaled: x1000 shows metres as mm
         return significant(x * float(fmt[1:]), 3)
     digits = int(fmt) if fmt else 3
-    if re.fullmatch(r"[+-]?\d+", text):  # an integer as written: a count, shown whole
+    if not fmt and re.fullmatch(r"[+-]?\d+", text):  # an integer as written: a count, shown whole
         return f"{int(text):,}"
     return significant(x, digits)
 
@@ -93,7 +97,7 @@ def significant(x, digits):
     exponent = math.floor(math.log10(abs(x)))
     if abs(round(x, digits - 1 - exponent)) >= 10 ** (exponent + 1):  # 9.996 -> 10.0
         exponent += 1
-    if exponent >= 4 or exponent < -3:
+    if exponent >= 6 or exponent < -3:
         mantissa = trim(f"{x / 10 ** exponent:.{digits - 1}f}")
         return f"{mantissa}e{exponent}"
     rounded = round(x, digits - 1 - exponent)
