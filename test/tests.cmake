@@ -180,3 +180,9 @@ add_test(NAME accuracy_quick
           --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
 set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
   ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# ---- docs: every table of results in README.md and docs/*.md is what scripts/docs_tables.py makes
+# from its result file in docs/ (label unit: no simulation, a fraction of a second) -------------
+add_test(NAME docs_tables_fresh
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --check)
+set_tests_properties(docs_tables_fresh PROPERTIES LABELS "unit" TIMEOUT 60)
