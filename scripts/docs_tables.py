@@ -43,6 +43,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BLOCK = re.compile(r"(<!-- (table|text): (.*?) -->\n)(.*?)(<!-- /\2 -->)", re.S)
+OPENING = re.compile(r"<!-- (table|text):")
 
 
 class MarkerError(Exception):
@@ -225,6 +226,10 @@ def refresh(page_text, page):
         except MarkerError as e:
             raise MarkerError(f"{page}: {e}") from None
 
+    opened, closed = len(OPENING.findall(page_text)), len(BLOCK.findall(page_text))
+    if opened != closed:
+        raise MarkerError(f"{page}: {opened} opening markers but {closed} complete blocks "
+                          "(each needs its <!-- /table --> or <!-- /text -->)")
     return BLOCK.sub(replace, page_text)
 
 
