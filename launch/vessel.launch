@@ -3,7 +3,7 @@
      with pose_source:=tf, vessel_jaw_tf.bag). Everything else as tool_press.launch:
 
        roslaunch mps_sim vessel.launch                       realtime (the node falls behind: see
-                                                             status.lag and the README's numbers)
+                                                             status.lag and docs/performance.md)
        roslaunch mps_sim vessel.launch mode:=lockstep        steps to each pose stamp
        roslaunch mps_sim vessel.launch rviz:=true            clouds/elastic coloured by stress
        roslaunch mps_sim vessel.launch overrides:="['bodies[1].active=false']"   the empty vessel -->

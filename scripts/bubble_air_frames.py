@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Where a bubble's air goes, frame by frame, from mps_run's VTU frames (the README's diagnosis of
+"""Where a bubble's air goes, frame by frame, from mps_run's VTU frames (the diagnosis of
 the 3D bubble at 1000:1 was measured with it).
 
     build/devel/lib/mps_sim/mps_run config/scenes/bubble_3d.yaml --out out/b3 --duration 0.016 \

@@ -7,7 +7,7 @@
 #     status.csv, events.csv, force.png (jaw and support force against time, with the jaw's
 #     height), vessel_0.35.png (during the squeeze: side view of the wall coloured by von Mises
 #     stress, cross-section with the blood's pressure), vessel_last.png and the ROS logs (logs/).
-#     About 4-5 min on 2 cores (the 3D vessel runs at about 1/350 of real time, see README).
+#     About 4-5 min on 2 cores (the 3D vessel runs at about 1/350 of real time, docs/performance.md).
 #  2. run the 2D dam break with mps_run (about 30 s), leaving in out/dam_break_2d/ ParaView frames
 #     (dam_break_2d.pvd + frames/*.vtu), probes.csv, events.csv, summary.yaml and probes.png.
 # Extra arguments go to mps_run (part 2).

@@ -6,7 +6,7 @@
 # particles (the chapter: 5,007). The grips separate at 0.1 m/s (each moves at 0.05 m/s, 100 mm
 # apart after 1 s); scripts/spinnability_table.py runs the chapter's speeds for each model
 # (Table 1) by overriding the keyframes. The model is Giesekus here; --set effects[1].model=larson
-# or ptt. README, "The spinnability scene", has every measurement behind the choices below.
+# or ptt. docs/viscoelasticity.md says what each choice below is for.
 # Measured (Giesekus): at this file's l0 = 1 mm the thread necks to 1-2 particles and breaks at
 # 69.5 mm (0.695 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles, the
 # longer the thread down to l0 = 1.17 mm; from there it settles at 60-70 mm).

@@ -55,7 +55,7 @@ tools:
 # No gravity: in the body the vessel lies on tissue, and the blood's weight (0.07 N) is small
 # against the tools' push. (With gravity this vessel, held only at its ends, sags and sloshes in
 # its 30 Hz bending mode, and blood squeezes through the staircase lattice wall at the end caps:
-# a known weakness, see README.)
+# a known weakness, docs/elasticity.md.)
 effects:
   - {type: viscosity}
   - {type: elasticity, anchors: [clamp], damping: 2.0e-3}

@@ -1,4 +1,4 @@
-# A cut in a pressurised vessel (issue 5, rupture and bleeding), 2D plane strain: the blood-filled
+# A cut in a pressurised vessel (rupture and bleeding), 2D plane strain: the blood-filled
 # elastic ring of vessel_section_2d.yaml (20 mm across, 3 mm wall) on its support, squeezed by the
 # jaw 2 mm in 0.04 s and held there: the incompressible blood keeps its area, so the squeeze
 # pressurises it (the deeper, the higher). At t = 0.05 s, during the hold, a cut through the wall

@@ -14,7 +14,7 @@
 # eigenvalue stays above 1 / tr c, ~1e-3 at the wall), and the velocity and c follow a 1D PDE
 # that the test integrates independently. With formulation: stress the Taylor step makes c
 # indefinite (least eigenvalue -18 by 4 s); with log_conformation (this file) it stays positive
-# definite. README, "Viscoelastic fluids", has the measurements.
+# definite. docs/viscoelasticity.md has the hard case.
 name: viscoelastic_channel_2d
 dimension: 2
 spacing: 0.001

@@ -1,4 +1,4 @@
-// mps_sim_node: the simulation as a ROS node (see README, "The ROS node").
+// mps_sim_node: the simulation as a ROS node (docs/ros.md).
 #include <ros/ros.h>
 
 #include "mps_sim/ros/sim_node.hpp"

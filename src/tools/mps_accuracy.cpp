@@ -1,4 +1,4 @@
-// mps_accuracy: what accuracy costs in time (DESIGN.md section 8).
+// mps_accuracy: what accuracy costs in time (docs/validation.md).
 //
 //   mps_accuracy [--quick] [--out DIR] [--problem NAME]... [--threads N] [--scenes-dir DIR]
 //                [--list]
@@ -69,7 +69,7 @@
 //              0.01 density, Tanaka & Masunaga 2010), the occupancy surface detector, Fickian
 //              particle shifting (Lind et al. 2012, coefficient 0.1)
 // There are no float rows: the engine computes in double only (single-precision elastic F and P
-// were tried, gained nothing measurable and broke Newton's third law, README).
+// were tried, gained nothing measurable and broke Newton's third law in unit_contact).
 // --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
 // shared with the full run through the cache.
 #include <omp.h>

@@ -1,4 +1,4 @@
-// mps_bench: performance benchmark (DESIGN.md section 8) -- not a test, it asserts nothing.
+// mps_bench: performance benchmark (docs/performance.md) -- not a test, it asserts nothing.
 //
 //   mps_bench [--quick] [--scene FILE]... [--sizes L0,L0,...] [--steps N | --seconds S]
 //             [--warmup N] [--set key=value]... [--csv FILE] [--scenes-dir DIR] [--threads N]
@@ -254,7 +254,7 @@ std::string load_average() {
   return fmt(a, "%.2f") + " " + fmt(b, "%.2f") + " " + fmt(c, "%.2f");
 }
 
-// The cost of each effect (DESIGN.md section 8): the stepper times its phases, not its effects
+// The cost of each effect: the stepper times its phases, not its effects
 // (they share "explicit", and their end_step "correction"), so each effect's two per-step calls,
 // add_acceleration and end_step, are timed here alone, best of 3, on the state the timed steps
 // left and with the stepper's last neighbour lists. It changes the state (the calls advance the

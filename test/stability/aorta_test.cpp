@@ -1,4 +1,4 @@
-// The aorta scene (issue 5 item 5; config/scenes/aorta.yaml) at the chapter's size, shortened to
+// The aorta scene (config/scenes/aorta.yaml) at the chapter's size, shortened to
 // 0.05 s with its cut moved to t = 0.02 s so that it fits the default test run (55 s on 2
 // threads): the patient-geometry path builds the chapter's particle counts (15,000 vessel and
 // 7,000 blood particles there), blood enters at the root and leaves at the bottom while both
@@ -6,7 +6,7 @@
 // blood's speed bounded, and account for every particle: the count is the initial one plus those
 // the inlet created minus those the outlet released and those that left the domain.
 // Measured: 208 created, 156 released, none lost, 822 bonds cut, no rollback, max speed 0.18 m/s.
-// The full scene (0.3 s, the cut at 0.1 s, bleeding) is run by mps_run; see the README.
+// The full scene (0.3 s, the cut at 0.1 s, bleeding) is run by mps_run; see docs/bleeding.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

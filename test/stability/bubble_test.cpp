@@ -161,11 +161,11 @@ TEST(Bubble, HardCasesStrongSurfaceTensionAndWallContactStayStable) {
 }
 
 // The real density ratio, water to air 1000:1 (air 1.2 kg/m^3), with the multiphase options of
-// the README: the pair-density pressure force (pressure.multiphase_gradient: pairwise), a
-// relaxation time of the density error (pressure.relaxation_time: 0.01 s) and a collision
-// distance of 0.7 l0 between air particles (collision.light_distance). With none of them (the
-// defaults) the first steps blow up; with the pair density but the fixed relaxation 0.2 the run
-// blows up at 0.025 s; without the air's collision distance it runs but the bubble breaks up
+// docs/surface-tension.md: the pair-density pressure force (pressure.multiphase_gradient:
+// pairwise), a relaxation time of the density error (pressure.relaxation_time: 0.01 s) and a
+// collision distance of 0.7 l0 between air particles (collision.light_distance). With none of them
+// (the defaults) the first steps blow up; with the pair density but the fixed relaxation 0.2 the
+// run blows up at 0.025 s; without the air's collision distance it runs but the bubble breaks up
 // (11-51 of 60 air particles in it at 0.10 s, depending on dt). Measured here: screen at
 // 0.162 s, burst at 0.183 s, gone at 0.186 s, 59 of 60 in the bubble at 0.10 s, 1.6 m/s at
 // most (six variants of dt, tau and surface tension: burst at 0.161-0.183 s, 52-60 of 60); the
@@ -196,7 +196,7 @@ TEST(Bubble, HardCaseRealAirDensityRatio1000StaysStableAndBursts) {
 // inside the bubble (smoothed density near air's own: a fifth of the 3D bubble's air, half of
 // the 2D one's) is squeezed, its closest pair to 0.28 l0 (0.9: 0.58 l0), while the weakly relaxed
 // pressure of the whole tank swings between 0 and 600 Pa in the first 15 ms, and then flies
-// apart at 4-5 m/s (README, "The 3D bubble at 1000:1"): the
+// apart at 4-5 m/s (docs/surface-tension.md): the
 // bubble sheds air (139 of 160 left at 0.03 s) and shed air reaches the surface at 0.031 s, an
 // early burst (at l0 = 0.7 mm too: 495 of 503 left, burst at 0.028 s; not resolution). With 0.8
 // the burst comes at 0.047 s. With 0.9 the bubble stays whole: measured with mps_run, 155-160 of

@@ -1,4 +1,4 @@
-// Hard case of bleeding (issue 5 item 8): a cut at the highest inside pressure. The blood-filled
+// Hard case of bleeding: a cut at the highest inside pressure. The blood-filled
 // ring of config/scenes/vessel_cut_2d.yaml is squeezed 5 mm (deeper than the validation's 4 mm)
 // in 0.04 s and held. A first run without the cut finds when the blood's mean pressure peaks (the
 // squeeze drives it, the hold lets it relax); the second run cuts the wall at that moment. The

@@ -1,4 +1,4 @@
-// Hard case of the open boundaries (issue 5 item 8): three simulated minutes of pulsatile flow
+// Hard case of the open boundaries: three simulated minutes of pulsatile flow
 // through config/scenes/channel_flow_2d.yaml at l0 = 1 mm (180,000 steps of 1 ms; about 4 min on
 // one core): the inlet drives u(t) = 0.05 (1 + 0.5 sin 2 pi t / 1 s) m/s, a pulse a second. It
 // must keep every particle finite, the speed bounded, the particle count bounded, and account for

@@ -1,4 +1,4 @@
-// Hard cases of the vessel (issue: elastic vessel pushed by tools), on its 2D cross-section
+// Hard cases of the vessel, on its 2D cross-section
 // config/scenes/vessel_section_2d.yaml (a blood-filled elastic ring between a support and a jaw):
 //  - a jab: the jaw hits the ring at 1 m/s;
 //  - a crush: the jaw presses the ring flat against the support (the gap closes to 2 l0);

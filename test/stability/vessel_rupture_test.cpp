@@ -1,4 +1,4 @@
-// Hard case of rupture (issue 5) on config/scenes/vessel_section_2d.yaml: the blood-filled ring
+// Hard case of rupture on config/scenes/vessel_section_2d.yaml: the blood-filled ring
 // squeezed by the jaw with rupture_strain 0.05, so that its wall tears under the tools and the
 // blood pours out. It must run to the end: every particle finite, every particle that is gone
 // accounted for (removed when it left the domain, with particles_left_domain events), the wall

@@ -1,4 +1,4 @@
-// Patient geometry (DESIGN.md section 5): triangle meshes (STL/OBJ/PLY) and segmented NIfTI volumes
+// Patient geometry: triangle meshes (STL/OBJ/PLY) and segmented NIfTI volumes
 // become level sets whose signed distance is checked against the exact one of a sphere or ball,
 // bodies filled from them hold the right number of particles, the shipped synthetic aorta gives
 // a wall shell and a blood fill with open ends, and every bad file is a one-line SceneError that

@@ -1,5 +1,5 @@
 // Bad scene input gives one SceneError whose message is a single line that starts with
-// "file:line: dotted.key:" and says what is wrong (DESIGN.md section 7). Each case below changes
+// "file:line: dotted.key:" and says what is wrong. Each case below changes
 // one line of a valid scene, so the expected line number is known exactly.
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -1,4 +1,4 @@
-// No allocation in the step loop (issue 8): once a scene has run a few steps (the buffers have
+// No allocation in the step loop: once a scene has run a few steps (the buffers have
 // grown to their working size), a step whose particle set does not change allocates nothing.
 //
 // The count is of every heap allocation in the process, by any thread and any library: this test

@@ -1,4 +1,4 @@
-// Rupture and bleeding (issue 5) on config/scenes/vessel_cut_2d.yaml: the blood-filled elastic
+// Rupture and bleeding on config/scenes/vessel_cut_2d.yaml: the blood-filled elastic
 // ring on its support, squeezed by the jaw to a depth and held, cut through its side at t = 0.05 s
 // during the hold.
 //  - "Blood inside an intact, pressurised vessel never leaks": at the deepest squeeze, without the

@@ -1,5 +1,5 @@
 #pragma once
-// An inlet and an outlet for blood (DESIGN.md section 4, "inflow/outflow"; the aorta scene):
+// An inlet and an outlet for blood (docs/bleeding.md; the aorta scene):
 //  - `inflow`: the fluid particles of `material` inside the box `region` are driven at the
 //    prescribed velocity u(t) = speed (1 + amplitude sin(2 pi t / period)) along `direction`
 //    (+x, -x, +y, ...; amplitude 0: steady). Whenever the upstream-most driven particle is 1.5 l0

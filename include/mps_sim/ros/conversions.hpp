@@ -26,7 +26,7 @@ geometry_msgs::Wrench to_msg(const mps::Wrench& wrench);
 // Which particles a cloud holds: fluid (blood), fixed walls, tools, elastic solids (vessel).
 enum class CloudKind { Fluid, Solid, Tools, Elastic };
 
-// Fills a PointCloud2 (x, y, z float32 + per-kind fields, see README) with the particles of kind.
+// Fills a PointCloud2 (x, y, z float32 + per-kind fields, docs/ros.md) with the particles of kind.
 void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud2& cloud);
 
 // A display surface as a TRIANGLE_LIST marker (ns, id 0, ADD) in header's frame: three points per

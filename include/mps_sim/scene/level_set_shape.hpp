@@ -1,5 +1,5 @@
 #pragma once
-// Shapes from patient geometry (DESIGN.md section 5, "Patient geometry"): a closed surface, from a
+// Shapes from patient geometry (docs/bleeding.md, "Patient geometry"): a closed surface, from a
 // triangle mesh file or the iso-surface of a segmented volume, becomes a narrow-band level set
 // (OpenVDB), and a LevelSetShape samples its signed distance. OpenVDB stays in the .cpp files: this
 // header holds plain data and an opaque LevelSet, so including it costs nothing extra.

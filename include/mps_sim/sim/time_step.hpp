@@ -34,7 +34,7 @@ struct CollisionSettings {
   // A fluid particle closer than `distance` to a wall or tool particle is moved out to that
   // distance (default false: only approaching pairs are treated, by velocity). A pair at rest in
   // tension is not approaching, and its negative pressure draws it together (measured on the
-  // spinnability pulls, see README).
+  // spinnability pulls, docs/viscoelasticity.md).
   bool wall_push_out = false;
 };
 

@@ -8,7 +8,7 @@
 //    with velocity_gradient: renormalised, the same sum times M_i^-1 (renormalisation.hpp), exact
 //    for a linear velocity however few the neighbours: the plain gradient's d / n0 sees in a
 //    thread a few particles across only the share of the neighbours it has, and the polymer there
-//    a fraction of the strain rate (measured: the spinnability section of the README).
+//    a fraction of the strain rate (measured: unit_viscoelastic_velocity_gradient).
 //  - tau_v at i advances by RK4 steps of the model's ODE with L_i held over the step, as many as
 //    keep |L_i| h <= 0.5 (one while the flow is smooth); a state that comes out non-finite is
 //    kept, so that the Stepper's checks see it and roll the step back or report it.
