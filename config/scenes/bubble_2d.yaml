@@ -1,7 +1,7 @@
 # A rising air bubble (section 4 of the chapter, Fig. 5): a bubble of air starts near the bottom
 # of a tank of water, rises by buoyancy, keeps its shape by surface tension, reaches the free
 # surface, lifts a water screen, breaks through it and its air leaves. The chapter's size:
-# 756 water, 60 air and 416 wall particles (here 756 + 60 + 416).
+# 756 water, 60 air and 416 wall particles (here 756 + 60, and 216 wall + 232 dummy particles).
 name: bubble_2d
 dimension: 2
 spacing: 0.001

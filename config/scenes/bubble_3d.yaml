@@ -1,6 +1,6 @@
 # The 3D bubble (the chapter leaves it as future work): the physics of bubble_2d.yaml in 3D, a
-# bubble of air (radius 3.5 mm, 179 particles) near the bottom of a 16 x 16 mm tank of water 24 mm
-# deep (6,144 water particles), l0 = 1 mm. It rises, deforms, lifts a water screen and bursts.
+# bubble of air (radius 3.5 mm, 160 particles) near the bottom of a 16 x 16 mm tank of water 24 mm
+# deep (5,984 water particles), l0 = 1 mm. It rises, deforms, lifts a water screen and bursts.
 name: bubble_3d
 dimension: 3
 spacing: 0.001
