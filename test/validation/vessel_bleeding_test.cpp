@@ -101,7 +101,8 @@ TEST(VesselBleeding, CutBleedsFasterAtHigherPressure) {
   for (std::size_t k = 0; k < runs.size(); ++k) {
     EXPECT_EQ(runs[k].leaked_at_cut, 0.0) << "leaked before the cut, depth " << depths[k];
   }
-  // Measured (1 mm spacing): 39 Pa, 2.0 kPa, 2.9 kPa; 0, 5e-4, 1.75e-3 m^2/s.
+  // Measured (1 mm spacing, one thread): 50 Pa, 1.15 kPa, 3.27 kPa; 0, 7.5e-4, 1.55e-3 m^2/s
+  // (scripts/bleeding_table.py writes them to docs/vessel_bleeding.csv).
   for (std::size_t k = 1; k < runs.size(); ++k) {
     EXPECT_GT(runs[k].pressure, 1.2 * runs[k - 1].pressure) << "depth " << depths[k];
   }
