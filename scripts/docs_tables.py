@@ -4,7 +4,7 @@
 Each table in a page sits between two markers; the opening one names the file and what to show:
 
     <!-- table: docs/bench.csv columns=scene,spacing,particles:int,us_total headers="scene|l0 (m)|particles|µs per particle-step" -->
-    (generated: do not edit)
+    (the rendered table: rewritten by this script)
     <!-- /table -->
 
 Options of a `table:` marker (values with spaces in double quotes):
@@ -46,20 +46,30 @@ BLOCK = re.compile(r"(<!-- (table|text): (.*?) -->\n)(.*?)(<!-- /\2 -->)", re.S)
 OPENING = re.compile(r"<!-- (table|text):")
 
 
+OPTIONS = {"table": {"columns", "headers", "where", "pivot", "rows", "value"}, "text": set()}
+FORMAT = re.compile(r"(\d+|int|pct|raw|pairs|x[\d.e+-]+)?")
+
+
 class MarkerError(Exception):
     pass
 
 
-def parse_options(spec):
+def parse_options(kind, spec):
     """'docs/x.csv a=1 b="c d"' -> ('docs/x.csv', {'a': '1', 'b': 'c d'})."""
-    words = shlex.split(spec)
+    try:
+        words = shlex.split(spec)
+    except ValueError as e:
+        raise MarkerError(f"marker '{spec}': {e}") from None
     if not words:
-        raise MarkerError("no file named")
+        raise MarkerError("a marker names no file")
     options = {}
     for word in words[1:]:
         key, sep, value = word.partition("=")
         if not sep:
-            raise MarkerError(f"option '{word}' is not key=value")
+            raise MarkerError(f"{words[0]}: option '{word}' is not key=value")
+        if key not in OPTIONS[kind]:
+            known = ", ".join(sorted(OPTIONS[kind])) or "none"
+            raise MarkerError(f"{words[0]}: unknown option '{key}' (known: {known})")
         options[key] = value
     return words[0], options
 
@@ -112,10 +122,12 @@ def trim(text):
     return text.rstrip("0").rstrip(".") if "." in text else text
 
 
-def column_specs(text):
+def column_specs(path, text):
     specs = []
     for item in text.split(","):
         name, _, fmt = item.partition(":")
+        if not FORMAT.fullmatch(fmt.strip()):
+            raise MarkerError(f"{path}: column '{name}': unknown format '{fmt}'")
         if name:
             specs.append((name.strip(), fmt.strip()))
     return specs
@@ -154,7 +166,7 @@ def markdown(header, body):
 
 def plain_table(path, options):
     rows, names = read_rows(path, options)
-    specs = column_specs(options.get("columns", ",".join(names)))
+    specs = column_specs(path, options.get("columns", ",".join(names)))
     check_columns(path, names, specs)
     header = options["headers"].split("|") if "headers" in options else [n for n, _ in specs]
     if len(header) != len(specs):
@@ -173,7 +185,10 @@ def pivot_cell(rows, column, fmt):
     texts = [r[column].strip() for r in rows]
     if len(rows) == 1:
         return format_value(texts[0], fmt)
-    values = sorted(float(t) for t in texts if t)
+    try:
+        values = sorted(float(t) for t in texts if t)
+    except ValueError:
+        raise MarkerError(f"pivot: a value of '{column}' is not a number: {texts}") from None
     if not values:
         return "–"
     digits = int(fmt) if fmt.isdigit() else 3
@@ -188,6 +203,8 @@ def pivot_table(path, options):
     rows, names = read_rows(path, options)
     across, down = options["pivot"], options.get("rows", "")
     value, _, fmt = options.get("value", "").partition(":")
+    if not fmt.isdigit() and fmt:
+        raise MarkerError(f"{path}: pivot value '{value}': the format must be a number of digits")
     check_columns(path, names, [(across, ""), (down, ""), (value, "")])
     heads = list(dict.fromkeys(r[across] for r in rows))
     keys = list(dict.fromkeys(r[down] for r in rows))
@@ -203,7 +220,7 @@ def pivot_table(path, options):
 
 
 def render(kind, spec):
-    path, options = parse_options(spec)
+    path, options = parse_options(kind, spec)
     if kind == "text":
         full = os.path.join(ROOT, path)
         if not os.path.isfile(full):
