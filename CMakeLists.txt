@@ -42,7 +42,10 @@ catkin_package(
 
 # ---- the ROS-free core engine -------------------------------------------------------------------
 add_library(mps_core
-  src/mps/particles.cpp
+  src/core/particles.cpp
+  src/core/world.cpp
+  src/core/events.cpp
+  src/core/tool_set.cpp
   src/mps/neighbor_search.cpp
   src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
@@ -74,11 +77,9 @@ add_library(mps_core
   src/scene/shapes.cpp
   src/scene/scene_loader.cpp
   src/scene/urdf_tool.cpp
-  src/sim/world.cpp
-  src/sim/events.cpp
   src/sim/stepper.cpp
   src/sim/probes.cpp
-  src/sim/tool_set.cpp
+  src/sim/tool_wrench.cpp
   src/sim/session.cpp
   src/sim/simulation_run.cpp
   src/io/vtu_writer.cpp

@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 
-# ParticleKind (include/mps_sim/mps/particle_kind.hpp), as the VTU's "kind" array holds it.
+# ParticleKind (include/mps_sim/core/particle_kind.hpp), as the VTU's "kind" array holds it.
 KIND_FLUID, KIND_WALL, KIND_DUMMY, KIND_SOLID = 0, 1, 2, 3
 
 

@@ -12,7 +12,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/core/world.hpp"
 
 namespace mps {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/renormalisation.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

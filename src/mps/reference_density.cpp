@@ -4,13 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/kernel.hpp"
 
 namespace mps {
-
-double KernelRadii::largest() const {
-  return std::max({number_density, gradient, laplacian});
-}
 
 ReferenceDensity reference_density(int dimension, double spacing, const KernelRadii& radii) {
   if (dimension != 2 && dimension != 3) throw std::invalid_argument("dimension must be 2 or 3");
@@ -52,6 +49,10 @@ double smooth_weight_lattice_sum(int dimension, double spacing, double re) {
     }
   }
   return sum;
+}
+
+void update_reference_density(World& world) {
+  world.reference = reference_density(world.dimension(), world.spacing, world.radii);
 }
 
 }  // namespace mps

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 
 namespace mps {
 

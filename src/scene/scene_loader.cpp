@@ -12,6 +12,7 @@
 #include <unordered_set>
 
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
@@ -924,7 +925,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   w.spacing = r.positive("spacing");
   scene.duration = r.positive("duration", 1.0);
   w.radii = read_kernel(r);
-  w.update_reference_density();
+  update_reference_density(w);
   w.materials = read_materials(r, d);
 
   StepperSettings settings;

@@ -180,7 +180,7 @@ class ToolWrench : public Probe {
     }
     return c;
   }
-  // Force and torque on the tool, in the tool frame (ToolSet::measure_wrenches).
+  // Force and torque on the tool, in the tool frame (sim/tool_wrench.hpp).
   void sample(const World& w, const Stepper&, const StepReport&,
               std::vector<double>& out) const override {
     const Wrench& wr = w.tools.tool(tool_).wrench;

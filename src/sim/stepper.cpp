@@ -218,7 +218,7 @@ bool Stepper::advance(double dt, StepReport& report) {
     for (auto& x : p.position) world_.domain.wrap(x);
   }
   if (!state_is_sane(dt, report)) return false;
-  world_.tools.measure_wrenches(world_, neighbors_);
+  wrench_.measure(world_, neighbors_);
   {
     const MpsOperators ops(world_, neighbors_);
     const EffectContext ctx{world_, ops, dt};

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/tool_set.hpp"
 #include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/tool_set.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/domain.hpp"
 #include "mps_sim/effects/effect_registry.hpp"
-#include "mps_sim/mps/domain.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps {

@@ -23,8 +23,9 @@
 #include <cmath>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 
 namespace mps {
 namespace {
@@ -41,7 +42,7 @@ struct Lattice {
   Lattice(int d, int n, double l0) {
     world.domain.dimension = d;
     world.spacing = l0;
-    world.update_reference_density();
+    update_reference_density(world);
     world.materials.push_back(Material{"water", Behaviour::Fluid, 1000.0, 1e-6, Vec3::Zero()});
     const Vec3 origin(0.31, -0.73, d == 3 ? 0.17 : 0.0);
     const int nz = d == 3 ? n : 1;

@@ -14,8 +14,9 @@
 #include <random>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 
 namespace mps {
 namespace {
@@ -32,7 +33,7 @@ struct Block {
   explicit Block(double disorder) {
     world.domain.dimension = 3;
     world.spacing = kL0;
-    world.update_reference_density();
+    update_reference_density(world);
     world.materials.push_back(Material{"polymer", Behaviour::Fluid, 1000.0, 1e-3, Vec3::Zero()});
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> jitter(-disorder * kL0, disorder * kL0);

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "mps_sim/mps/particles.hpp"
+#include "mps_sim/core/particles.hpp"
 
 namespace mps {
 namespace {

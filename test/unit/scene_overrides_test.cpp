@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps {

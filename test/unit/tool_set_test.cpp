@@ -1,16 +1,17 @@
 // Kinematic tools: pose validation, interpolation between stamps, the teleport guard, and tool
 // geometry from URDF collision shapes.
-#include "mps_sim/sim/tool_set.hpp"
+#include "mps_sim/core/tool_set.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "mps_sim/core/world.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/scene_error.hpp"
 #include "mps_sim/scene/urdf_tool.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 namespace {
@@ -20,7 +21,7 @@ World one_tool_world(double max_speed) {
   World w;
   w.domain.dimension = 3;
   w.spacing = 0.01;
-  w.update_reference_density();
+  update_reference_density(w);
   w.materials.push_back({"steel", Behaviour::KinematicTool, 1000.0, 0.0, Vec3::Zero()});
   ToolSet::Tool tool;
   tool.name = "probe";

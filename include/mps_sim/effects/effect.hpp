@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/events.hpp"
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/operators.hpp"
-#include "mps_sim/sim/events.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

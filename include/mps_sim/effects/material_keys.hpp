@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/scene/param_reader.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

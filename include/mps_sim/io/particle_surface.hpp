@@ -40,8 +40,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/types.hpp"
 #include "mps_sim/mps/surface_mesh.hpp"
-#include "mps_sim/mps/types.hpp"
 
 namespace mps {
 

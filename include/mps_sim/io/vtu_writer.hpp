@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/io/particle_surface.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

@@ -5,8 +5,8 @@
 #include <numeric>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

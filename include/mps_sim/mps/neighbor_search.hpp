@@ -5,8 +5,8 @@
 #include <array>
 #include <vector>
 
-#include "mps_sim/mps/domain.hpp"
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/domain.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

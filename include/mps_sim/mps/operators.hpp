@@ -4,9 +4,9 @@
 // count (for example: no dummy particles in the pressure gradient).
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/types.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/mps/types.hpp"
 
 namespace mps {
 

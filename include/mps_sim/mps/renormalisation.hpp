@@ -7,7 +7,7 @@
 // or in a thread a few particles across it is short by about the missing share of neighbours.
 #include <Eigen/Eigenvalues>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

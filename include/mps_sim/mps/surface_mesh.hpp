@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

@@ -10,9 +10,9 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
 #include "mps_sim/pressure/pressure_settings.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

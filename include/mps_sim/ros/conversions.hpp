@@ -9,11 +9,11 @@
 
 #include <string>
 
+#include "mps_sim/core/material.hpp"
+#include "mps_sim/core/pose.hpp"
+#include "mps_sim/core/tool_set.hpp"
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/io/particle_surface.hpp"
-#include "mps_sim/sim/material.hpp"
-#include "mps_sim/sim/pose.hpp"
-#include "mps_sim/sim/tool_set.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps_sim {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 #include "mps_sim/scene/scene_error.hpp"
 
 namespace mps {

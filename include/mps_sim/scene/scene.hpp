@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/io/particle_surface.hpp"
 #include "mps_sim/sim/probes.hpp"
 #include "mps_sim/sim/stepper.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
 

@@ -13,15 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/events.hpp"
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
 #include "mps_sim/mps/particle_shifting.hpp"
 #include "mps_sim/pressure/ppe_system.hpp"
 #include "mps_sim/pressure/pressure_solver.hpp"
 #include "mps_sim/pressure/surface_detector.hpp"
-#include "mps_sim/sim/events.hpp"
 #include "mps_sim/sim/time_step.hpp"
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/sim/tool_wrench.hpp"
 
 namespace mps {
 
@@ -121,6 +122,7 @@ class Stepper {
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<SurfaceDetector> surface_;
   NeighborSearch neighbors_;
+  ToolWrenchMeasurement wrench_;  // after the correction: the fluid's and the contacts' push
   ParticleShifting shifting_;     // opt-in (scene key shifting), after the position correction
   std::vector<Vec3> built_at_;    // positions at the last neighbour build
   std::vector<Vec3> step_start_;  // positions at the start of this step (after any reorder)

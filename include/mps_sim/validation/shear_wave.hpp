@@ -8,7 +8,7 @@
 // with tau_xy = B(t) cos(k y). The parameters are those of the scene file.
 #include <cmath>
 
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/core/world.hpp"
 
 namespace mps {
 

@@ -1,4 +1,4 @@
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/core/world.hpp"
 
 #include <algorithm>
 
@@ -23,10 +23,6 @@ Index World::material_index(const std::string& name) const {
     if (materials[m].name == name) return static_cast<Index>(m);
   }
   return -1;
-}
-
-void World::update_reference_density() {
-  reference = reference_density(dimension(), spacing, radii);
 }
 
 std::size_t World::count(ParticleKind k) const {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

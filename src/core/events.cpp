@@ -1,4 +1,4 @@
-#include "mps_sim/sim/events.hpp"
+#include "mps_sim/core/events.hpp"
 
 namespace mps {
 

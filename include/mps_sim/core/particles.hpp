@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "mps_sim/mps/particle_kind.hpp"
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/particle_kind.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

@@ -4,19 +4,19 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/mps/domain.hpp"
-#include "mps_sim/mps/particles.hpp"
-#include "mps_sim/mps/reference_density.hpp"
-#include "mps_sim/sim/material.hpp"
-#include "mps_sim/sim/tool_set.hpp"
+#include "mps_sim/core/domain.hpp"
+#include "mps_sim/core/kernel_radii.hpp"
+#include "mps_sim/core/material.hpp"
+#include "mps_sim/core/particles.hpp"
+#include "mps_sim/core/tool_set.hpp"
 
 namespace mps {
 
 struct World {
   Domain domain;
-  double spacing = 0.0;  // l0, the initial particle distance
-  KernelRadii radii;     // in units of l0
-  ReferenceDensity reference;
+  double spacing = 0.0;        // l0, the initial particle distance
+  KernelRadii radii;           // in units of l0
+  ReferenceDensity reference;  // n0 and lambda: mps::update_reference_density
   std::vector<Material> materials;
   Particles particles;
   ToolSet tools;  // kinematic tools and their wrenches (empty if the scene has none)
@@ -29,8 +29,6 @@ struct World {
   double re_laplacian() const { return radii.laplacian * spacing; }
   // Index of the material called name, or -1.
   Index material_index(const std::string& name) const;
-  // Recomputes n0 and lambda from the lattice (after spacing or radii change).
-  void update_reference_density();
   std::size_t count(ParticleKind k) const;
 };
 

@@ -2,7 +2,7 @@
 // A rigid pose (position + unit quaternion) and its interpolation.
 #include <Eigen/Geometry>
 
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

@@ -1,4 +1,4 @@
-#include "mps_sim/mps/particles.hpp"
+#include "mps_sim/core/particles.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // A material: what its particles are made of and how they behave.
 #include <string>
 
-#include "mps_sim/mps/particle_kind.hpp"
-#include "mps_sim/mps/types.hpp"
+#include "mps_sim/core/particle_kind.hpp"
+#include "mps_sim/core/types.hpp"
 
 namespace mps {
 

@@ -1,6 +1,7 @@
 #pragma once
 // Kinematic tools: rigid bodies of tool particles moved by poses (from a scene trajectory, or from
-// ROS through the node), and the wrench the simulated bodies exert on each tool.
+// ROS through the node), and the wrench the simulated bodies exert on each tool (measured by
+// sim/tool_wrench.hpp).
 //
 // Tool particles are Wall particles (they take part in the pressure equation, so fluid feels them)
 // whose velocity is set each step from the pose change; their tool-frame coordinates are a
@@ -11,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/mps/neighbor_search.hpp"
-#include "mps_sim/mps/particles.hpp"
-#include "mps_sim/sim/events.hpp"
-#include "mps_sim/sim/pose.hpp"
+#include "mps_sim/core/events.hpp"
+#include "mps_sim/core/particles.hpp"
+#include "mps_sim/core/pose.hpp"
 
 namespace mps {
 
@@ -67,24 +67,21 @@ class ToolSet {
   // Before a step from world.time to world.time + dt: sets tool particle velocities so that the
   // stepper's wall motion brings them to the pose at t + dt (clamped to max_speed).
   void prepare_step(World& world, double dt, EventLog& events);
-  // After the pressure correction: the pressure force of the fluid on each tool, summed over
-  // fluid-tool pairs with the symmetric (momentum-conserving) form of the MPS gradient,
-  // F_ij = V d/n0 (p_i + p_j) r_ij w_ij / r_ij^2 (an antisymmetric pair force, so Newton's third
-  // law holds pair by pair). For a submerged body at rest it gives Archimedes' buoyancy (test).
-  // The stepper moves the fluid with the minimum-pressure form (Eq. 19 with p-hat), whose pair
-  // forces are not antisymmetric and do not integrate to the surface force.
   // Contact forces (Eq. 43, the contact effect) add their reaction on tool k during the step:
   // force and torque about the tool origin in the world frame, already weighted by their share
-  // of the step; measure_wrenches adds them to the pressure part.
-  void measure_wrenches(const World& world, const NeighborSearch& neighbors);
+  // of the step. The tool's wrench is measured after the pressure correction
+  // (sim/tool_wrench.hpp), which adds these to the fluid's pressure force.
   void add_contact_reaction(int tool, const Vec3& force, const Vec3& torque);
+  // This step's contact reactions (one per tool once a step has been prepared; empty before).
+  const std::vector<Vec3>& contact_forces() const { return contact_force_; }
+  const std::vector<Vec3>& contact_torques() const { return contact_torque_; }
+  void set_wrench(int tool, const Wrench& wrench) { tools_[tool].wrench = wrench; }
 
  private:
   Pose target_at(const Tool& tool, double t) const;
   std::vector<Tool> tools_;
   std::vector<double> clamp_reported_;  // sim time of the last clamp event per tool (throttle)
   std::vector<Pose> target_;            // per-step scratch: each tool's pose at t + dt
-  std::vector<Vec3> force_, torque_;    // per-step scratch of measure_wrenches
   std::vector<Vec3> contact_force_, contact_torque_;  // this step's contact reactions
 };
 

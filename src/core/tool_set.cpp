@@ -1,11 +1,10 @@
-#include "mps_sim/sim/tool_set.hpp"
+#include "mps_sim/core/tool_set.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "mps_sim/mps/operators.hpp"
-#include "mps_sim/sim/world.hpp"
+#include "mps_sim/core/world.hpp"
 
 namespace mps {
 
@@ -123,38 +122,6 @@ void ToolSet::prepare_step(World& world, double dt, EventLog& events) {
     const int k = static_cast<int>(index[i]);
     if (k < 0) continue;
     p.velocity[i] = (to[k].apply(local[i]) - p.position[i]) / dt;
-  }
-}
-
-void ToolSet::measure_wrenches(const World& world, const NeighborSearch& neighbors) {
-  if (tools_.empty()) return;
-  const auto& p = world.particles;
-  const auto& index = p.scalar_field(kToolIndex);
-  const MpsOperators ops(world, neighbors);
-  const double volume = std::pow(world.spacing, world.dimension());
-  std::vector<Vec3>& force = force_;
-  std::vector<Vec3>& torque = torque_;
-  force.assign(tools_.size(), Vec3::Zero());
-  torque.assign(tools_.size(), Vec3::Zero());
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    const int k = static_cast<int>(index[j]);
-    if (k < 0 || p.kind[j] == ParticleKind::Dummy) continue;
-    Vec3 f = Vec3::Zero();
-    for (const Index* ip = neighbors.begin(j); ip != neighbors.end(j); ++ip) {
-      if (moves_freely(p.kind[*ip])) f += ops.pressure_pair_term(*ip, static_cast<Index>(j));
-    }
-    f *= volume * ops.gradient_coefficient();
-    force[k] += f;
-    torque[k] += (p.position[j] - tools_[k].pose.position).cross(f);
-  }
-  for (std::size_t k = 0; k < tools_.size() && k < contact_force_.size(); ++k) {
-    force[k] += contact_force_[k];
-    torque[k] += contact_torque_[k];
-  }
-  for (std::size_t k = 0; k < tools_.size(); ++k) {
-    const auto inv = tools_[k].pose.orientation.conjugate();
-    tools_[k].wrench.force = inv * force[k];
-    tools_[k].wrench.torque = inv * torque[k];
   }
 }
 
