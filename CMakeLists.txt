@@ -50,7 +50,9 @@ add_library(mps_core
   src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
   src/mps/surface_mesh.cpp
+  src/pressure/capillary_pressure.cpp
   src/pressure/ppe_system.cpp
+  src/pressure/pressure_projection.cpp
   src/pressure/surface_detector.cpp
   src/pressure/pressure_solver.cpp
   src/pressure/cholmod_solver.cpp
@@ -77,7 +79,9 @@ add_library(mps_core
   src/scene/shapes.cpp
   src/scene/scene_loader.cpp
   src/scene/urdf_tool.cpp
+  src/sim/particle_collision.cpp
   src/sim/stepper.cpp
+  src/sim/time_step.cpp
   src/sim/probes.cpp
   src/sim/tool_wrench.cpp
   src/sim/session.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "mps_sim/effects/material_keys.hpp"
+#include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/reference_density.hpp"
 
@@ -194,7 +195,9 @@ void SurfaceTension::add_acceleration(const EffectContext& ctx, std::vector<Vec3
   auto& surface_pressure = p.scalar_field(kSurfacePressure);
   const auto& capillary = p.scalar_field(kCapillaryPressure);
   const std::vector<double>* polymer_surface =
-      p.has_field(kPolymerSurfacePressure) ? &p.scalar_field(kPolymerSurfacePressure) : nullptr;
+      p.has_field(ViscoelasticStress::kPolymerSurfacePressure)
+          ? &p.scalar_field(ViscoelasticStress::kPolymerSurfacePressure)
+          : nullptr;
   const auto n = static_cast<Index>(p.size());
   const double gamma = settings_.coefficient;
   const int d = ctx.world.dimension();

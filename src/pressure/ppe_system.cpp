@@ -9,7 +9,7 @@ namespace mps {
 
 void assemble_ppe(const World& world, const NeighborSearch& neighbors,
                   const PressureSettings& settings, double dt, PpeSystem& system,
-                  const std::vector<double>* density) {
+                  const std::vector<double>* density, const PrescribedSurfacePressure* prescribed) {
   const auto& p = world.particles;
   const auto n = static_cast<Index>(p.size());
   const double re = world.re_laplacian();
@@ -41,10 +41,11 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
 
   // Column k of A is particle part[k]; its non-zeros are itself and its in-system neighbours
   // within the Laplacian radius. Neighbours on the free surface (p = 0) enter the diagonal only;
-  // their prescribed pressure (Laplace's and the polymer's n.tau.n, the fields kSurfacePressure
-  // and kPolymerSurfacePressure, if any) the capillary system's b.
+  // their prescribed pressure (Laplace's and the polymer's n.tau.n, if any) the capillary
+  // system's b.
   // The compressed column storage is written directly: one thread per column, rows sorted.
-  const PrescribedSurfacePressure surface_pressure(p);
+  const PrescribedSurfacePressure none(p, {});
+  const PrescribedSurfacePressure& surface_pressure = prescribed != nullptr ? *prescribed : none;
   const std::vector<double>* capillary =
       p.has_field(kCapillaryPressure) ? &p.scalar_field(kCapillaryPressure) : nullptr;
   auto in_system_neighbor = [&](Index i, Index j, double& w) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/operators.hpp"
 
 namespace mps {
@@ -40,36 +39,28 @@ ShiftingSettings with_carried_fields(ShiftingSettings s, const Pipeline& pipelin
   return s;
 }
 
+// The fields whose sum free-surface particles are held at: every effect's, in pipeline order.
+std::vector<std::string> surface_pressure_fields(const Pipeline& pipeline) {
+  std::vector<std::string> fields;
+  for (const auto& e : pipeline) {
+    for (auto& f : e->surface_pressure_fields()) fields.push_back(std::move(f));
+  }
+  return fields;
+}
+
 }  // namespace
 
 Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
     : world_(world),
       pipeline_(std::move(pipeline)),
       settings_(std::move(settings)),
-      solver_(make_pressure_solver(settings_.pressure)),
-      surface_(make_surface_detector(settings_.pressure, world_)),
+      projection_(world_, neighbors_, settings_.pressure, surface_pressure_fields(pipeline_)),
+      collision_(world_, neighbors_, settings_.collision, projection_.heaviest_fluid()),
       shifting_(with_carried_fields(settings_.shifting, pipeline_)),
-      has_solids_(world_.count(ParticleKind::Solid) > 0),
-      multiphase_(fluid_densities_differ(world_)),
-      heaviest_fluid_(heaviest_fluid_density(world_)) {}
+      has_solids_(world_.count(ParticleKind::Solid) > 0) {}
 
 TimeStepLimit Stepper::next_time_step() const {
-  const auto& ts = settings_.time_step;
-  TimeStepLimit limit{ts.dt, ts.adaptive ? "max_dt" : "fixed"};
-  if (ts.adaptive) {
-    double umax = 0.0;
-    const auto& p = world_.particles;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (has_dynamics(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
-    }
-    if (umax > 0.0 && ts.courant * world_.spacing / umax < limit.dt) {
-      limit = {ts.courant * world_.spacing / umax, "courant"};
-    }
-    for (const auto& e : pipeline_) {
-      const TimeStepLimit l = e->time_step_limit(world_);
-      if (l.dt < limit.dt) limit = l;
-    }
-  }
+  TimeStepLimit limit = time_step_limit(world_, pipeline_, settings_.time_step);
   if (dt_scale_ < 1.0) limit = {limit.dt * dt_scale_, "rollback"};
   return limit;
 }
@@ -186,7 +177,7 @@ bool Stepper::advance(double dt, StepReport& report) {
   t.solids += seconds_since(t0);
   t0 = Clock::now();
   move_explicitly(dt, acc_, report.solid_substeps == 0);
-  if (settings_.collision.enabled) collide();
+  collision_.apply();
   t.explicit_terms += seconds_since(t0);
 
   t0 = Clock::now();
@@ -202,17 +193,24 @@ bool Stepper::advance(double dt, StepReport& report) {
   if (!lists_still_valid()) build_neighbors(false);
   t.neighbors += seconds_since(t0);
 
-  solve_pressure(dt, report);
+  PressureReport pressure;
+  projection_.solve(dt, pressure);
+  report.solver_iterations += pressure.solver_iterations;
+  report.solver_residual = pressure.solver_residual;
+  report.solver_converged = pressure.solver_converged;
+  report.max_density_error = pressure.max_density_error;
+  t.ppe_assembly += pressure.assembly_seconds;
+  t.ppe_solve += pressure.solve_seconds;
   if (!report.solver_converged) {
     // A failed factorisation (matrix not positive definite) or a CG that did not reach its
     // tolerance: the pressure cannot be trusted, so the step is rolled back with a smaller dt.
-    report.failure = solver_->name() + " did not converge (residual " +
+    report.failure = projection_.solver_name() + " did not converge (residual " +
                      std::to_string(report.solver_residual) + ")";
     return false;
   }
 
   t0 = Clock::now();
-  correct_with_pressure_gradient(dt);
+  projection_.correct(dt);
   shifting_.shift(world_, neighbors_);  // the lists reach re_max + skin > the gradient radius
   if (world_.domain.any_periodic()) {
     for (auto& x : p.position) world_.domain.wrap(x);
@@ -297,312 +295,6 @@ void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc, bool move
       p.position[i] += p.velocity[i] * dt;  // walls slide, tools follow their poses
     }
   }
-}
-
-void Stepper::collide() {
-  // Koshizuka's sample code: approaching pairs closer than the collision distance exchange
-  // momentum with a restitution coefficient; walls have infinite mass.
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  const double dc_fluid = settings_.collision.distance * world_.spacing;
-  const double dc_solid = settings_.collision.solid_distance * world_.spacing;
-  const double dc_light = settings_.collision.light_distance > 0.0
-                              ? settings_.collision.light_distance * world_.spacing
-                              : dc_fluid;
-  const double dc_max = std::max({dc_fluid, dc_solid, dc_light});
-  const auto light = [&](Index k) {
-    return p.kind[k] == ParticleKind::Fluid &&
-           world_.materials[p.material[k]].density < heaviest_fluid_;
-  };
-  const double e = settings_.collision.restitution;
-  std::vector<Vec3>& new_velocity = acc_;  // reuse the acceleration buffer
-  new_velocity = p.velocity;
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    if (!moves_freely(p.kind[i])) continue;
-    const double mi = world_.materials[p.material[i]].density;
-    Vec3 u = p.velocity[i];
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-      const Index j = *jp;
-      const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);
-      const double dist = r.norm();
-      if (dist >= dc_max || dist <= 0.0) continue;
-      const bool light_pair = light(i) && light(j);
-      const double dc = p.kind[j] == ParticleKind::Solid ? dc_solid
-                        : light_pair                     ? dc_light
-                                                         : dc_fluid;
-      if (dist >= dc) continue;
-      const Vec3 nrm = r / dist;
-      const double approach = (u - p.velocity[j]).dot(nrm);
-      if (approach <= 0.0) continue;
-      if (moves_freely(p.kind[j])) {
-        const double mj = world_.materials[p.material[j]].density;
-        u -= (1.0 + e) * mj / (mi + mj) * approach * nrm;
-      } else {
-        u -= (1.0 + e) * approach * nrm;
-      }
-    }
-    new_velocity[i] = u;
-  }
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    if (!moves_freely(p.kind[i])) continue;
-    p.velocity[i] = new_velocity[i];
-  }
-  if (settings_.collision.wall_push_out) push_out_of_walls(dc_fluid);
-}
-
-// collision.wall_push_out: each fluid particle closer than dc to wall or tool particles moves
-// out by the largest overlap, along the sum of the overlapping pairs' directions (a corner's two
-// walls push it out diagonally); walls do not move.
-void Stepper::push_out_of_walls(double dc) {
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  std::vector<Vec3>& shift = acc_;  // reuse the acceleration buffer
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    shift[i].setZero();
-    if (!moves_freely(p.kind[i])) continue;
-    Vec3 away = Vec3::Zero();
-    double overlap = 0.0;
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-      const Index j = *jp;
-      if (p.kind[j] != ParticleKind::Wall) continue;
-      const Vec3 r = world_.domain.displacement(p.position[j], p.position[i]);  // j to i
-      const double dist = r.norm();
-      if (dist >= dc || dist <= 0.0) continue;
-      away += (dc - dist) / dist * r;
-      overlap = std::max(overlap, dc - dist);
-    }
-    const double length = away.norm();
-    if (length > 0.0) shift[i] = (overlap / length) * away;
-  }
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) p.position[i] += shift[i];
-}
-
-void Stepper::solve_pressure(double dt, StepReport& report) {
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  auto t0 = Clock::now();
-  const double re = world_.re_number_density();
-  const MpsOperators ops(world_, neighbors_);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) p.number_density[i] = ops.number_density(i, re);
-  surface_->detect(world_, neighbors_);
-
-  const double n0 = world_.reference.n0_number_density;
-  double err = 0.0;
-#pragma omp parallel for reduction(max : err)
-  for (Index i = 0; i < n; ++i) {
-    if (moves_freely(p.kind[i]) && !p.on_surface[i]) {
-      err = std::max(err, std::abs(p.number_density[i] - n0) / n0);
-    }
-  }
-  report.max_density_error = err;
-
-  if (multiphase_) smooth_density();
-  assemble_ppe(world_, neighbors_, settings_.pressure, dt, ppe_, multiphase_ ? &density_ : nullptr);
-  report.phase.ppe_assembly += seconds_since(t0);
-
-  t0 = Clock::now();
-  const SolveReport solved = solver_->solve(ppe_.A(), ppe_.b(), ppe_.p());
-  report.solver_iterations += solved.iterations;
-  report.solver_residual = solved.residual;
-  report.solver_converged = solved.converged;
-  const bool capillary = ppe_.has_capillary();
-  const bool clamp = settings_.pressure.clamp_negative && !capillary;  // else on the sum, below
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const Index r = ppe_.row_of_particle[i];
-    p.pressure[i] = r < 0 ? 0.0 : (clamp && ppe_.solution[r] < 0.0) ? 0.0 : ppe_.solution[r];
-  }
-  if (capillary) solve_capillary_pressure(report);
-  report.phase.ppe_solve += seconds_since(t0);
-}
-
-// The capillary pressure: the same operator, no source, the Laplace pressure on the surface (and
-// the polymer's n.tau.n, viscoelasticity surface_traction: pressure). It
-// is kept apart from the pressure of Fig. 2 because the two enter the pressure force
-// differently (see correct_with_pressure_gradient); particles.pressure gets their sum. The
-// clamp of negative pressures (no tension) holds the pressure of Fig. 2 at >= 0, except next to
-// another fluid (an air bubble), where it balances the interface force and is negative on one
-// side: there only the sum is held at >= 0. Clamped to 0 there too, the jump across a bubble was
-// 44 % of Laplace's (measured; 98 % this way); with only the sum clamped everywhere, a drop's
-// inside drifted to 32 %.
-void Stepper::solve_capillary_pressure(StepReport& report) {
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  const SolveReport solved = solver_->solve(ppe_.A(), ppe_.b_capillary(), ppe_.p_capillary());
-  report.solver_iterations += solved.iterations;
-  report.solver_converged = report.solver_converged && solved.converged;
-  const PrescribedSurfacePressure surface(p);
-  auto& capillary = p.scalar_field(kCapillaryPressure);
-  const bool clamp = settings_.pressure.clamp_negative;
-  dynamic_pressure_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const Index r = ppe_.row_of_particle[i];
-    capillary[i] = r >= 0 ? ppe_.solution_capillary[r] : p.on_surface[i] ? surface(i) : 0.0;
-    double dynamic = p.pressure[i];
-    if (clamp) dynamic = std::max(dynamic, next_to_other_fluid(i) ? -capillary[i] : 0.0);
-    dynamic_pressure_[i] = dynamic;
-    p.pressure[i] = dynamic + capillary[i];
-  }
-}
-
-bool Stepper::next_to_other_fluid(Index i) const {
-  const auto& p = world_.particles;
-  if (!moves_freely(p.kind[i])) return false;
-  for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-    if (moves_freely(p.kind[*jp]) && p.material[*jp] != p.material[i]) return true;
-  }
-  return false;
-}
-
-double Stepper::heaviest_fluid_density(const World& world) {
-  double hi = 0.0;
-  for (const auto& m : world.materials) {
-    if (m.behaviour == Behaviour::Fluid) hi = std::max(hi, m.density);
-  }
-  return hi;
-}
-
-bool Stepper::fluid_densities_differ(const World& world) {
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-  for (const auto& m : world.materials) {
-    if (m.behaviour != Behaviour::Fluid) continue;
-    lo = std::min(lo, m.density);
-    hi = std::max(hi, m.density);
-  }
-  return hi > lo;
-}
-
-// Fluids of different density (water and air) meet at an interface the pressure equation and
-// the pressure force cannot resolve as a jump: each fluid particle takes the density smoothed
-// over its fluid neighbours, rho~_i = sum_j rho_j k_ij / sum_j k_ij with k = (1 - r/re)^2 over
-// the number-density radius (self weight 1), and both the pressure equation and the pressure
-// force use it (the smoothed-density multiphase MPS of Shakibaeinia & Jin 2012; Duan et al.
-// 2019). With the materials' own densities a 2D bubble at a density ratio of 10 blew up within
-// 1 ms (measured). Walls and tools keep their material's density.
-void Stepper::smooth_density() {
-  const auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  const double re = world_.re_number_density();
-  density_.resize(n);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    const double rho_i = world_.materials[p.material[i]].density;
-    if (!moves_freely(p.kind[i])) {
-      density_[i] = rho_i;
-      continue;
-    }
-    double sum = rho_i, weight_sum = 1.0;
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-      const Index j = *jp;
-      if (!moves_freely(p.kind[j])) continue;
-      const double r = world_.domain.displacement(p.position[i], p.position[j]).norm();
-      if (r >= re) continue;
-      const double k = (1.0 - r / re) * (1.0 - r / re);
-      sum += k * world_.materials[p.material[j]].density;
-      weight_sum += k;
-    }
-    density_[i] = sum / weight_sum;
-  }
-}
-
-// Eq. 27 with the pressure of Fig. 2 (the stabilised form with p_j - min_j p_j by default).
-// A capillary pressure (surface tension) enters with the plain difference p_j - p_i: it is
-// smooth, and a drop at rest has it uniform inside, which p_j - min p would turn into a push on
-// the surface particles (measured: a drop of 10 l0 fell apart within 0.1 s).
-void Stepper::correct_with_pressure_gradient(double dt) {
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
-  const MpsOperators ops(world_, neighbors_);
-  const auto not_dummy = [&](Index j) { return p.kind[j] != ParticleKind::Dummy; };
-  const double re = world_.re_gradient();
-  const bool capillary = p.has_field(kCapillaryPressure) && dynamic_pressure_.size() == p.size();
-  const std::vector<double>& pressure = capillary ? dynamic_pressure_ : p.pressure;
-
-  min_pressure_.resize(n);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    double pmin = pressure[i];
-    if (settings_.pressure.minimum_pressure_gradient) {
-      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-        const Index j = *jp;
-        if (!not_dummy(j)) continue;
-        if (world_.domain.displacement(p.position[i], p.position[j]).squaredNorm() < re * re) {
-          pmin = std::min(pmin, pressure[j]);
-        }
-      }
-    }
-    min_pressure_[i] = pmin;
-  }
-  std::vector<Vec3>& du = acc_;
-  const bool pairwise = multiphase_ && settings_.pressure.multiphase_gradient == "pairwise";
-  const std::vector<double>* pc = capillary ? &p.scalar_field(kCapillaryPressure) : nullptr;
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) {
-    const double rho = world_.materials[p.material[i]].density;
-    if (pairwise && moves_freely(p.kind[i])) {
-      du[i] = -dt * pairwise_pressure_gradient(i, pressure, pc);  // Eq. 27, (1/rho grad p)_i
-    } else if (moves_freely(p.kind[i])) {
-      const double rho_i = multiphase_ ? density_[i] : rho;
-      Vec3 grad = ops.gradient(i, pressure, min_pressure_[i], not_dummy);
-      if (capillary) {
-        const auto& pc = p.scalar_field(kCapillaryPressure);
-        grad += ops.gradient(i, pc, pc[i], not_dummy);
-      }
-      du[i] = -dt / rho_i * grad;  // Eq. 27
-    } else if (p.kind[i] == ParticleKind::Solid) {
-      // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient
-      // over fluid neighbours only (inside the solid, its own stress acts instead). Its pressure
-      // p_i is the PPE's wall value.
-      Vec3 f = Vec3::Zero();
-      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-        if (moves_freely(p.kind[*jp])) f += ops.pressure_pair_term(*jp, i);
-      }
-      du[i] = dt / rho * ops.gradient_coefficient() * f;
-    } else {
-      du[i].setZero();
-    }
-  }
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    p.velocity[i] += du[i];
-    p.position[i] += du[i] * dt;
-  }
-}
-
-// (1/rho grad p)_i with the pair density of the PPE (multiphase_gradient: pairwise):
-//   d/n0 sum_j (p_j - p^_i) / rho_ij r_ij / |r_ij|^2 w(r_ij),  rho_ij = (rho~_i + rho~_j) / 2,
-// the same rho_ij as in the Laplacian of Eq. 28, so that the pressure the PPE finds for a pair
-// moves it as the PPE assumed (Khayyer & Gotoh 2013; Duan et al. 2019). p^_i is min_j p_j (the
-// stabiliser) for the heaviest fluid and p_i for lighter ones: for an air particle the
-// stabiliser's p_i - min p is water-scale (the hydrostatic difference across its neighbourhood)
-// and over the air's density it threw air particles at 1,000 m/s within the first steps
-// (measured on bubble_2d at 1000:1). The capillary pressure enters with p_j - p_i.
-Vec3 Stepper::pairwise_pressure_gradient(Index i, const std::vector<double>& pressure,
-                                         const std::vector<double>* capillary) const {
-  const auto& p = world_.particles;
-  const double re = world_.re_gradient();
-  const double rho_i = density_[i];
-  const bool light = world_.materials[p.material[i]].density < heaviest_fluid_;
-  const double ref = light ? pressure[i] : min_pressure_[i];
-  Vec3 g = Vec3::Zero();
-  for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
-    const Index j = *jp;
-    if (p.kind[j] == ParticleKind::Dummy) continue;
-    const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);
-    const double r2 = r.squaredNorm();
-    const double w = weight(std::sqrt(r2), re);
-    if (w <= 0.0) continue;
-    double dp = pressure[j] - ref;
-    if (capillary != nullptr) dp += (*capillary)[j] - (*capillary)[i];
-    g += dp / (0.5 * (rho_i + density_[j]) * r2) * w * r;
-  }
-  return MpsOperators(world_, neighbors_).gradient_coefficient() * g;
 }
 
 bool Stepper::state_is_sane(double dt, StepReport& report) const {

@@ -40,7 +40,7 @@ TEST(ViscoelasticSurfacePressure, SurfacePressureIsTheNormalStress) {
   Scene s = test::tensioned_polymer_block("surface_traction: pressure");
   const auto acc = test::tension_acceleration(s);
   const auto& p = s.world->particles;
-  const auto& surface = p.scalar_field(kPolymerSurfacePressure);
+  const auto& surface = p.scalar_field(ViscoelasticStress::kPolymerSurfacePressure);
   int ends = 0, sides = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_LT(acc[i].norm(), 1e-9) << "particle " << i;
@@ -123,7 +123,7 @@ effects:
     }
   }
   s.stepper->step();
-  const auto& surface = p.scalar_field(kPolymerSurfacePressure);
+  const auto& surface = p.scalar_field(ViscoelasticStress::kPolymerSurfacePressure);
   double down = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];

@@ -15,19 +15,6 @@ namespace mps {
 // Field of wall, dummy and tool particles: their distance behind the wall surface (m), set when the
 // body is built; 0 for fluid. Used for the no-slip condition (Viscosity).
 inline constexpr const char* kWallDistance = "wall_distance";
-// Fields of an optional capillary pressure (surface tension sets them up): kSurfacePressure is the
-// Laplace pressure a free-surface particle stands at (Pa), kCapillaryPressure its extension into
-// the fluid that the Stepper solves for (the pressure equation without source, these values on
-// the surface). particles.pressure is then the sum of it and the pressure of Fig. 2.
-inline constexpr const char* kSurfacePressure = "surface_pressure";
-inline constexpr const char* kCapillaryPressure = "capillary_pressure";
-// Field of an optional polymer surface pressure (viscoelasticity surface_traction: pressure sets
-// it up with kCapillaryPressure): n.tau.n, the normal stress a free-surface particle's pressure
-// must balance for the traction-free surface (-p I + tau).n = 0 (Pa). It adds to kSurfacePressure.
-inline constexpr const char* kPolymerSurfacePressure = "polymer_surface_pressure";
-// Field of fluid particles, optional: an effect sets it to 1 on particles that leave the simulation
-// through it (the air of a burst bubble); the Stepper removes them after the step.
-inline constexpr const char* kRelease = "release";
 // Field of every particle: where it was when the scene was built (displacement = x - x0).
 inline constexpr const char* kInitialPosition = "initial_position";
 
@@ -108,21 +95,6 @@ class Particles {
     std::vector<std::uint8_t> flag;
     std::vector<std::int64_t> id;
   } scratch_;
-};
-
-// The pressure a free-surface particle is held at: the sum of the optional fields
-// kSurfacePressure (Laplace) and kPolymerSurfacePressure (n.tau.n); none if neither exists.
-struct PrescribedSurfacePressure {
-  explicit PrescribedSurfacePressure(const Particles& p)
-      : laplace(p.has_field(kSurfacePressure) ? &p.scalar_field(kSurfacePressure) : nullptr),
-        polymer(p.has_field(kPolymerSurfacePressure) ? &p.scalar_field(kPolymerSurfacePressure)
-                                                     : nullptr) {}
-  bool any() const { return laplace != nullptr || polymer != nullptr; }
-  double operator()(std::size_t i) const {
-    return (laplace != nullptr ? (*laplace)[i] : 0.0) + (polymer != nullptr ? (*polymer)[i] : 0.0);
-  }
-  const std::vector<double>* laplace;
-  const std::vector<double>* polymer;
 };
 
 }  // namespace mps

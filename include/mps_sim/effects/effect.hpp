@@ -19,6 +19,10 @@
 
 namespace mps {
 
+// Field of fluid particles, optional: an effect sets it to 1 on particles that leave the simulation
+// through it (the air of a burst bubble, an outlet); the Stepper removes them after the step.
+inline constexpr const char* kRelease = "release";
+
 struct TimeStepLimit {
   double dt = std::numeric_limits<double>::infinity();
   std::string reason;  // which limit, e.g. "viscous"
@@ -74,6 +78,10 @@ class Effect {
   // The scalar particle fields that hold this effect's state: a particle shift carries them to
   // the particle's new place (mps/particle_shifting.hpp) unless the scene lists its own.
   virtual std::vector<std::string> carried_fields() const { return {}; }
+  // The scalar particle fields holding a pressure this effect prescribes on the free surface
+  // (Laplace's, the polymer's n.tau.n): the pressure projection holds free-surface particles at
+  // their sum and solves for the capillary pressure (pressure/capillary_pressure.hpp).
+  virtual std::vector<std::string> surface_pressure_fields() const { return {}; }
 };
 
 }  // namespace mps

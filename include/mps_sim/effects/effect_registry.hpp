@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
+#include "mps_sim/effects/pipeline.hpp"
 #include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
@@ -35,17 +36,5 @@ class EffectRegistry {
   };
   std::map<std::string, Entry> entries_;
 };
-
-// The effects of one scene, in pipeline order.
-using Pipeline = std::vector<std::unique_ptr<Effect>>;
-
-// The pipeline's effect of type E (the first), or nullptr if the scene has none.
-template <class E>
-const E* find_effect(const Pipeline& pipeline) {
-  for (const auto& e : pipeline) {
-    if (const auto* found = dynamic_cast<const E*>(e.get())) return found;
-  }
-  return nullptr;
-}
 
 }  // namespace mps

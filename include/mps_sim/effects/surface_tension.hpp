@@ -28,7 +28,7 @@
 // lobes at the lattice's axes and diagonals and broke up within 0.1 s. A smooth weight over a
 // wider radius gives a curvature that is smooth along the surface.
 // The Laplace pressure is the surface value of a capillary pressure that the Stepper solves for
-// apart (kCapillaryPressure, Stepper::solve_capillary_pressure) and applies with the plain
+// apart (kCapillaryPressure, PressureProjection) and applies with the plain
 // gradient, so that it works with the stabilised gradient of the pressure of Fig. 2. Scenes with
 // surface tension should use the occupancy surface detector (pressure.surface_detector): an
 // interior particle marked as surface would be held at a stale Laplace pressure.
@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
+#include "mps_sim/pressure/capillary_pressure.hpp"
 #include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
@@ -52,12 +53,17 @@ class SurfaceTension : public Effect {
     std::vector<char> liquid;  // per material: carries the force, colour 1
   };
 
+  // Field of the Laplace pressure a free-surface particle stands at (Pa): the prescribed surface
+  // pressure of the capillary pressure (pressure/capillary_pressure.hpp).
+  static constexpr const char* kSurfacePressure = "surface_pressure";
+
   SurfaceTension(World& world, Settings settings);
   static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "surface_tension"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
   TimeStepLimit time_step_limit(const World& world) const override;
+  std::vector<std::string> surface_pressure_fields() const override { return {kSurfacePressure}; }
 
  private:
   // The smooth weight K(r) and dK/dr (Wendland C2 with support re_st).

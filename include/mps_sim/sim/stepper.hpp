@@ -1,10 +1,10 @@
 #pragma once
-// The MPS algorithm of Fig. 2, one time step at a time:
-//   neighbours -> explicit terms (every listed effect) -> elastic solids in sub-steps
-//   -> temporary velocity and position
-//   -> particle collision -> temporary number density n* -> free surface (n* < beta n0)
-//   -> pressure Poisson equation (Eq. 28) -> pressure gradient (Eq. 19) -> corrected u and r
-//   -> particle shifting (optional).
+// The MPS algorithm of Fig. 2, one time step at a time. The Stepper orchestrates; each stage is
+// its own unit:
+//   neighbours (NeighborSearch) -> explicit terms (every listed effect) -> elastic solids in
+//   sub-steps -> temporary velocity and position -> particle collision (ParticleCollision)
+//   -> n*, free surface, pressure Poisson equation (Eq. 28), its solve and the corrected u and r
+//   (PressureProjection) -> particle shifting (optional) -> tool wrenches -> effects' end of step.
 // A step that produces NaN/Inf or an exploding velocity is rolled back and retried with half the
 // time step; the rollback is reported as an event.
 #include <limits>
@@ -15,12 +15,11 @@
 
 #include "mps_sim/core/events.hpp"
 #include "mps_sim/core/world.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/effects/pipeline.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
 #include "mps_sim/mps/particle_shifting.hpp"
-#include "mps_sim/pressure/ppe_system.hpp"
-#include "mps_sim/pressure/pressure_solver.hpp"
-#include "mps_sim/pressure/surface_detector.hpp"
+#include "mps_sim/pressure/pressure_projection.hpp"
+#include "mps_sim/sim/particle_collision.hpp"
 #include "mps_sim/sim/time_step.hpp"
 #include "mps_sim/sim/tool_wrench.hpp"
 
@@ -103,45 +102,28 @@ class Stepper {
   bool lists_still_valid() const;
   int advance_solids(double dt);
   void move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls);
-  void collide();
-  void push_out_of_walls(double dc);
-  void solve_pressure(double dt, StepReport& report);
-  void correct_with_pressure_gradient(double dt);
-  static bool fluid_densities_differ(const World& world);
-  static double heaviest_fluid_density(const World& world);
-  void smooth_density();
-  Vec3 pairwise_pressure_gradient(Index i, const std::vector<double>& pressure,
-                                  const std::vector<double>* capillary) const;
-  void solve_capillary_pressure(StepReport& report);
-  bool next_to_other_fluid(Index i) const;
   bool state_is_sane(double dt, StepReport& report) const;
 
   World& world_;
   Pipeline pipeline_;
   StepperSettings settings_;
-  std::unique_ptr<PressureSolver> solver_;
-  std::unique_ptr<SurfaceDetector> surface_;
   NeighborSearch neighbors_;
-  ToolWrenchMeasurement wrench_;  // after the correction: the fluid's and the contacts' push
-  ParticleShifting shifting_;     // opt-in (scene key shifting), after the position correction
-  std::vector<Vec3> built_at_;    // positions at the last neighbour build
-  std::vector<Vec3> step_start_;  // positions at the start of this step (after any reorder)
+  PressureProjection projection_;  // n*, surface, PPE, solve, correction (Eq. 27-28)
+  ParticleCollision collision_;    // after the explicit move
+  ToolWrenchMeasurement wrench_;   // after the correction: the fluid's and the contacts' push
+  ParticleShifting shifting_;      // opt-in (scene key shifting), after the position correction
+  std::vector<Vec3> built_at_;     // positions at the last neighbour build
+  std::vector<Vec3> step_start_;   // positions at the start of this step (after any reorder)
   std::uint64_t built_layout_ = ~std::uint64_t{0};  // the particles' layout then (none yet)
   std::size_t neighbor_builds_ = 0;
-  PpeSystem ppe_;
   std::vector<Vec3> acc_;
   std::vector<Vec3> solid_acc_;
-  std::vector<double> min_pressure_;
-  std::vector<double> density_;           // smoothed density of fluid particles (multiphase scenes)
-  std::vector<double> dynamic_pressure_;  // the pressure of Fig. 2 when a capillary one is added
   ToolSet last_good_tools_;
   Particles last_good_;  // state before the step, for rollback (effect fields included)
   EventLog events_;
   PhaseTimes total_;
   double dt_scale_ = 1.0;  // < 1 after a rollback, recovers by 10 % per good step
   bool has_solids_;        // the scene has elastic solids (sub-stepped)
-  bool multiphase_;        // fluids of different densities (pressure force by pair density)
-  double heaviest_fluid_;  // the largest fluid density (multiphase_gradient: pairwise)
 };
 
 }  // namespace mps

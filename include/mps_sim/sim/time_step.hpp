@@ -2,6 +2,9 @@
 // Time-step rule: fixed, or adaptive from the Courant number and the limits of active effects.
 #include <string>
 
+#include "mps_sim/core/world.hpp"
+#include "mps_sim/effects/pipeline.hpp"
+
 namespace mps {
 
 struct TimeStepSettings {
@@ -20,27 +23,14 @@ struct StabilitySettings {
   int max_rollbacks = 8;
 };
 
-struct CollisionSettings {
-  bool enabled = true;    // particle collision of Koshizuka's sample code
-  double distance = 0.5;  // in units of l0
-  // Fluid against elastic-solid particles (l0): a three-particle vessel wall, stretched, opens
-  // gaps a blood particle can pass at about 0.7 l0 from the wall particles on either side.
-  double solid_distance = 0.8;
-  // Between two particles of a fluid lighter than the scene's heaviest (air in water), l0; 0:
-  // `distance`. The light phase has no minimum-pressure stabiliser (multiphase_gradient:
-  // pairwise) and its particles pair up; 0.7 keeps the 1000:1 bubble whole (measured).
-  double light_distance = 0.0;
-  double restitution = 0.2;  // coefficient of restitution
-  // A fluid particle closer than `distance` to a wall or tool particle is moved out to that
-  // distance (default false: only approaching pairs are treated, by velocity). A pair at rest in
-  // tension is not approaching, and its negative pressure draws it together (measured on the
-  // spinnability pulls, see README).
-  bool wall_push_out = false;
-};
-
 struct NeighborSettings {
   double skin = 0.3;          // extra search radius in units of l0; lists are reused while valid
   int reorder_interval = 10;  // sort particle storage by cell every N steps (0 = never)
 };
+
+// The step the rule allows now: the fixed dt, or the adaptive one (the Courant number on the
+// fastest fluid or solid particle, and every effect's own limit, at most dt), with its reason.
+TimeStepLimit time_step_limit(const World& world, const Pipeline& pipeline,
+                              const TimeStepSettings& settings);
 
 }  // namespace mps

@@ -295,6 +295,11 @@ std::vector<std::string> ViscoelasticStress::carried_fields() const {
   return {std::begin(names), std::end(names)};
 }
 
+std::vector<std::string> ViscoelasticStress::surface_pressure_fields() const {
+  if (surface_traction_ != SurfaceTraction::Pressure) return {};
+  return {kPolymerSurfacePressure};
+}
+
 TimeStepLimit ViscoelasticStress::time_step_limit(const World& world) const {
   // Explicit stress waves: c^2 = (G + |tau|) / rho with G = mu0 / lambda, the largest stress
   // over the particles (a stretched polymer stiffens: the wave speed grows with the tension).

@@ -38,9 +38,9 @@
 // pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if surface tension is on): the
 // normal part of the traction-free condition (-p I + tau).n = -gamma kappa n, n the outward
 // normal, set on the surface the way the Laplace pressure is (the field kPolymerSurfacePressure,
-// which the pressure equation adds to kSurfacePressure; the Stepper's capillary pressure carries
-// it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour (dummies
-// too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
+// which the pressure equation adds to surface tension's; the projection's capillary pressure
+// carries it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour
+// (dummies too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
 // undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
 // included, and the tangential part of the condition is left to the difference form (no jump).
 // Where the free surface meets a wall, the wall and tool particles outside the pressure equation
@@ -64,6 +64,7 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/effects/viscoelastic/constitutive_model.hpp"
+#include "mps_sim/pressure/capillary_pressure.hpp"
 #include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
@@ -76,6 +77,10 @@ class ViscoelasticStress : public Effect {
   // The same for psi = log c in the log-conformation formulation.
   static constexpr const char* kLogFields[6] = {"psi_xx", "psi_yy", "psi_zz",
                                                 "psi_xy", "psi_xz", "psi_yz"};
+  // Field of the polymer surface pressure n.tau.n (surface_traction: pressure), the normal stress
+  // a free-surface particle's pressure must balance for the traction-free surface
+  // (-p I + tau).n = 0 (Pa): a prescribed surface pressure (pressure/capillary_pressure.hpp).
+  static constexpr const char* kPolymerSurfacePressure = "polymer_surface_pressure";
   enum class Formulation { Stress, LogConformation };
   // The free surface: none (difference form), symmetric (surface_traction: true), or the
   // pressure n.tau.n held on it (surface_traction: pressure).
@@ -93,6 +98,7 @@ class ViscoelasticStress : public Effect {
   // The integrated state: tau, or psi alone in the log-conformation formulation (tau is derived
   // from it; a Taylor step of tau's own components can leave the positive-definite cone).
   std::vector<std::string> carried_fields() const override;
+  std::vector<std::string> surface_pressure_fields() const override;
 
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
