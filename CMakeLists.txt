@@ -61,18 +61,20 @@ add_library(mps_core
   src/effects/bleeding.cpp
   src/effects/bubble_watch.cpp
   src/effects/contact.cpp
-  src/effects/effect_registry.cpp
   src/effects/elasticity.cpp
   src/effects/gravity.cpp
   src/effects/inflow_outflow.cpp
-  src/effects/material_keys.cpp
   src/effects/surface_tension.cpp
   src/effects/thread_break.cpp
   src/effects/viscosity.cpp
   src/effects/viscoelastic/constitutive_model.cpp
   src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp
+  src/scene/effect_readers.cpp
+  src/scene/effect_registry.cpp
   src/scene/image_geometry.cpp
+  src/scene/material_keys.cpp
+  src/scene/probe_reader.cpp
   src/scene/level_set_shape.cpp
   src/scene/mesh_geometry.cpp
   src/scene/param_reader.cpp
@@ -84,11 +86,11 @@ add_library(mps_core
   src/sim/time_step.cpp
   src/sim/probes.cpp
   src/sim/tool_wrench.cpp
-  src/sim/session.cpp
-  src/sim/simulation_run.cpp
   src/io/vtu_writer.cpp
   src/io/csv_writer.cpp
   src/io/particle_surface.cpp
+  src/app/session.cpp
+  src/app/simulation_run.cpp
 )
 target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR} ${HYPRE_INCLUDE_DIR})

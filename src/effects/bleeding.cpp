@@ -4,29 +4,10 @@
 #include <cmath>
 
 #include "mps_sim/effects/elasticity.hpp"
-#include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
 
 namespace mps {
-
-std::unique_ptr<Effect> Bleeding::create(const ParamReader& params, World& world) {
-  params.expect_keys(
-      {"type", "material", "wall", "closed_by", "threshold", "report_interval", "stop_after"});
-  Settings s;
-  s.blood = fluid_named_by(params, world, "material");
-  s.wall =
-      material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
-  for (const auto& m : params.names("closed_by")) {
-    s.closed_by.push_back(
-        material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
-  }
-  s.threshold = params.number("threshold", s.threshold);
-  if (!(s.threshold > 0.0 && s.threshold < 1.0)) params.fail("threshold", "must be in (0, 1)");
-  s.report_interval = params.positive("report_interval", s.report_interval);
-  s.stop_after = params.positive("stop_after", s.stop_after);
-  return std::make_unique<Bleeding>(world, s);
-}
 
 const Bleeding* Bleeding::of(const Pipeline& pipeline) {
   return find_effect<Bleeding>(pipeline);

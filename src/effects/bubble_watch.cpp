@@ -3,22 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "mps_sim/effects/material_keys.hpp"
-
 namespace mps {
-
-std::unique_ptr<Effect> BubbleWatch::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "air", "liquid", "gone_share", "up"});
-  const Index air = fluid_named_by(params, world, "air");
-  const Index liquid = fluid_named_by(params, world, "liquid");
-  if (air == liquid) params.fail("liquid", "must differ from air");
-  const double gone_share = params.number("gone_share", 0.1);
-  const int d = world.dimension();
-  Vec3 up = params.vector("up", d, d == 2 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0));
-  if (!(up.norm() > 0.0)) params.fail("up", "must not be zero");
-  if (gone_share < 0.0 || gone_share >= 1.0) params.fail("gone_share", "must be in [0, 1)");
-  return std::make_unique<BubbleWatch>(world, air, liquid, gone_share, up.normalized());
-}
 
 BubbleWatch::BubbleWatch(World& world, Index air, Index liquid, double gone_share, const Vec3& up)
     : air_(air), liquid_(liquid), gone_share_(gone_share), up_(up) {

@@ -5,46 +5,6 @@
 
 namespace mps {
 
-std::unique_ptr<Effect> Contact::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "stiffness", "distance", "bodies"});
-  const int d = world.dimension();
-  std::vector<char> pushes(world.materials.size(), 0);
-  double stiffest = 0.0;
-  for (std::size_t m = 0; m < world.materials.size(); ++m) {
-    const Material& mat = world.materials[m];
-    if (mat.behaviour != Behaviour::ElasticSolid) continue;
-    pushes[m] = 1;
-    stiffest = std::max(stiffest, mat.youngs_modulus);
-  }
-  if (params.has("bodies")) {
-    std::fill(pushes.begin(), pushes.end(), 0);
-    for (const auto& name : params.names("bodies")) {
-      const Index m = world.material_index(name);
-      if (m < 0) params.fail("bodies", "unknown material '" + name + "'");
-      const Behaviour b = world.materials[m].behaviour;
-      if (b != Behaviour::ElasticSolid && b != Behaviour::Fluid) {
-        params.fail("bodies", "material '" + name + "' is not a fluid or an elastic solid");
-      }
-      pushes[m] = 1;
-    }
-  }
-  if (std::none_of(pushes.begin(), pushes.end(), [](char c) { return c != 0; })) {
-    params.fail("bodies", "no material for the tools to push (no elastic solid, no bodies list)");
-  }
-  double k = 0.0;
-  if (params.has("stiffness") || stiffest <= 0.0) {
-    k = params.positive("stiffness");
-  } else {
-    k = stiffest * std::pow(world.spacing, d - 2);
-  }
-  const double distance = params.positive("distance", 1.0) * world.spacing;
-  bool fluid = false;
-  for (std::size_t m = 0; m < pushes.size(); ++m) {
-    fluid = fluid || (pushes[m] && world.materials[m].behaviour == Behaviour::Fluid);
-  }
-  return std::make_unique<Contact>(k, distance, std::move(pushes), fluid);
-}
-
 void Contact::find_candidates(const World& world, const NeighborSearch& neighbors,
                               ParticleKind kind) {
   // Pairs that can come into reach within this step: closer than the contact distance plus l0

@@ -85,53 +85,6 @@ void fit_gradient_weights(const std::vector<Vec3>& X_in, const std::vector<doubl
 
 }  // namespace
 
-std::unique_ptr<Effect> Elasticity::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "volumetric_strain", "gradient", "hourglass", "damping", "courant",
-                      "anchors", "rupture_strain", "cuts"});
-  Settings s;
-  const std::string trace = params.text("volumetric_strain", "deformation_gradient");
-  if (trace != "deformation_gradient" && trace != "number_density") {
-    params.fail("volumetric_strain",
-                "expected deformation_gradient or number_density (got '" + trace + "')");
-  }
-  s.strain_from_number_density = trace == "number_density";
-  const std::string gradient = params.text("gradient", "quadratic");
-  if (gradient != "quadratic" && gradient != "linear") {
-    params.fail("gradient", "expected quadratic or linear (got '" + gradient + "')");
-  }
-  s.quadratic_gradient = gradient == "quadratic";
-  s.hourglass = params.number("hourglass", s.hourglass);
-  if (s.hourglass < 0.0) params.fail("hourglass", "must be >= 0");
-  s.damping = params.number("damping", s.damping);
-  if (s.damping < 0.0) params.fail("damping", "must be >= 0 (m^2/s)");
-  s.courant = params.positive("courant", s.courant);
-  if (s.courant > 1.0) params.fail("courant", "must be <= 1 (explicit elastic waves)");
-  s.anchors = params.names("anchors");
-  for (const auto& a : s.anchors) {
-    const Index m = world.material_index(a);
-    if (m < 0) params.fail("anchors", "unknown material '" + a + "'");
-    if (world.materials[m].behaviour != Behaviour::FixedWall) {
-      params.fail("anchors", "anchor material '" + a + "' must be a fixed_wall");
-    }
-  }
-  s.rupture_strain = params.number("rupture_strain", 0.0);
-  if (params.has("rupture_strain") && !(s.rupture_strain > 0.0)) {
-    params.fail("rupture_strain", "must be > 0 (a bond's stretch at which it breaks)");
-  }
-  for (const ParamReader& c : params.sequence("cuts")) {
-    c.expect_keys({"t", "point", "radius"});
-    const double t = c.number("t");
-    if (!(t >= 0.0)) c.fail("t", "must be >= 0 (s)");
-    s.cuts.push_back({t, c.vector("point", world.dimension()), c.positive("radius")});
-  }
-  std::stable_sort(s.cuts.begin(), s.cuts.end(),
-                   [](const Settings::Cut& a, const Settings::Cut& b) { return a.time < b.time; });
-  bool any = false;
-  for (const auto& m : world.materials) any = any || m.behaviour == Behaviour::ElasticSolid;
-  if (!any) params.fail("type", "elasticity needs a material with behaviour elastic_solid");
-  return std::make_unique<Elasticity>(world, std::move(s));
-}
-
 Elasticity::Elasticity(World& world, Settings settings) : settings_(std::move(settings)) {
   world.particles.add_scalar_field(kBondId, -1.0);
   world.particles.add_scalar_field(kVonMises, 0.0);

@@ -2,11 +2,6 @@
 
 namespace mps {
 
-std::unique_ptr<Effect> Gravity::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "g"});
-  return std::make_unique<Gravity>(params.vector("g", world.dimension()));
-}
-
 void Gravity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
   const auto& kind = ctx.world.particles.kind;
   const auto n = static_cast<Index>(acc.size());

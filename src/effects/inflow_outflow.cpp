@@ -8,20 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "mps_sim/effects/material_keys.hpp"
-
 namespace mps {
 namespace {
-
-FlowBox read_box(const ParamReader& params, const World& world) {
-  const ParamReader r = params.child("region");
-  r.expect_keys({"min", "max"});
-  FlowBox b{r.vector("min", world.dimension()), r.vector("max", world.dimension())};
-  for (int a = 0; a < world.dimension(); ++a) {
-    if (!(b.max[a] > b.min[a])) params.fail("region", "max must exceed min on every axis");
-  }
-  return b;
-}
 
 double particle_volume(const World& w) {
   return std::pow(w.spacing, w.dimension());
@@ -34,32 +22,6 @@ bool FlowBox::contains(const Vec3& x, int dimension) const {
     if (x[a] < min[a] || x[a] > max[a]) return false;
   }
   return true;
-}
-
-std::unique_ptr<Effect> Inflow::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "region", "direction", "speed", "amplitude", "period"});
-  Settings s;
-  s.material = fluid_named_by(params, world, "material");
-  s.region = read_box(params, world);
-  const std::string dir = params.text("direction");
-  const std::string axes = "xyz";
-  if (dir.size() != 2 || (dir[0] != '+' && dir[0] != '-') ||
-      axes.find(dir[1]) >= static_cast<std::size_t>(world.dimension())) {
-    params.fail("direction", "expected +x, -x, +y, -y" +
-                                 std::string(world.dimension() == 3 ? ", +z or -z" : "") +
-                                 " (got '" + dir + "')");
-  }
-  s.axis = static_cast<int>(axes.find(dir[1]));
-  s.sign = dir[0] == '+' ? 1.0 : -1.0;
-  s.speed = params.positive("speed");
-  s.amplitude = params.number("amplitude", 0.0);
-  if (s.amplitude < 0.0 || s.amplitude >= 1.0) params.fail("amplitude", "must be in [0, 1)");
-  s.period = params.positive("period", 1.0);
-  try {
-    return std::make_unique<Inflow>(world, s);
-  } catch (const std::invalid_argument& e) {
-    params.fail("region", e.what());
-  }
 }
 
 Inflow::Inflow(World& world, const Settings& settings) : settings_(settings), l0_(world.spacing) {
@@ -139,12 +101,6 @@ TimeStepLimit Inflow::time_step_limit(const World& world) const {
   // At most half a layer per step, so that layers are created one at a time.
   (void)world;
   return {0.5 * l0_ / (settings_.speed * (1.0 + settings_.amplitude)), "inflow"};
-}
-
-std::unique_ptr<Effect> Outflow::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "region"});
-  return std::make_unique<Outflow>(world, fluid_named_by(params, world, "material"),
-                                   read_box(params, world));
 }
 
 Outflow::Outflow(World& world, Index material, const FlowBox& region)

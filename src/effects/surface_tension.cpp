@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/reference_density.hpp"
@@ -19,23 +18,6 @@ constexpr const char* kCurvature = "curvature";
 constexpr double kDefinedShare = 0.1;
 
 }  // namespace
-
-std::unique_ptr<Effect> SurfaceTension::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "coefficient", "materials", "radius", "wall_colour"});
-  Settings s;
-  s.coefficient = params.positive("coefficient");
-  s.radius = params.positive("radius", world.radii.largest());
-  if (s.radius > world.radii.largest() + 1e-12) {
-    params.fail("radius", "must be <= the largest kernel radius (" +
-                              std::to_string(world.radii.largest()) +
-                              " l0), which the neighbour lists cover");
-  }
-  if (s.radius < 2.0) params.fail("radius", "must be >= 2 (l0) to smooth the colour");
-  s.wall_colour = params.number("wall_colour", 1.0);
-  if (s.wall_colour < 0.0 || s.wall_colour > 1.0) params.fail("wall_colour", "must be in [0, 1]");
-  s.liquid = listed_fluids(params, world, "materials");
-  return std::make_unique<SurfaceTension>(world, std::move(s));
-}
 
 SurfaceTension::SurfaceTension(World& world, Settings settings)
     : settings_(std::move(settings)), l0_(world.spacing), re_(settings_.radius * world.spacing) {

@@ -1,18 +1,6 @@
 #include "mps_sim/effects/thread_break.hpp"
 
-#include "mps_sim/effects/material_keys.hpp"
-
 namespace mps {
-
-std::unique_ptr<Effect> ThreadBreak::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "tools", "reach"});
-  const Index material = fluid_named_by(params, world, "material");
-  const auto index = tool_pair_named_by(params, world, "tools");
-  const double reach = params.positive("reach", 3.0) * world.spacing;
-  const double separation =
-      (world.tools.tool(index[1]).pose.position - world.tools.tool(index[0]).pose.position).norm();
-  return std::make_unique<ThreadBreak>(material, index[0], index[1], reach, separation);
-}
 
 bool ThreadBreak::bridged(const EffectContext& ctx) {
   const World& w = ctx.world;

@@ -7,16 +7,6 @@
 
 namespace mps {
 
-std::unique_ptr<Effect> Viscosity::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "no_slip"});
-  (void)world;
-  const std::string no_slip = params.text("no_slip", "mirror");
-  if (no_slip != "mirror" && no_slip != "wall_velocity") {
-    params.fail("no_slip", "expected mirror or wall_velocity (got '" + no_slip + "')");
-  }
-  return std::make_unique<Viscosity>(no_slip == "mirror");
-}
-
 void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) {
   const World& w = ctx.world;
   const auto& p = w.particles;

@@ -17,6 +17,7 @@
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
 #include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/scene/probe_reader.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/shapes.hpp"
 #include "mps_sim/scene/urdf_tool.hpp"

@@ -5,10 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "mps_sim/effects/bleeding.hpp"
-#include "mps_sim/effects/bubble_watch.hpp"
-#include "mps_sim/effects/inflow_outflow.hpp"
-#include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/mps/kernel.hpp"
 
 namespace mps {
@@ -23,23 +19,6 @@ std::vector<std::string> axis_columns(const std::string& name, int dimension) {
   c.reserve(dimension);
   for (int a = 0; a < dimension; ++a) c.push_back(name + "_" + kAxes[a]);
   return c;
-}
-
-int axis_of(const ParamReader& p, int dimension) {
-  const std::string a = p.text("axis");
-  for (int k = 0; k < dimension; ++k) {
-    if (a == kAxes[k]) return k;
-  }
-  p.fail("axis",
-         "expected " + std::string(dimension == 2 ? "x or y" : "x, y or z") + " (got '" + a + "')");
-}
-
-Index material_of(const ParamReader& p, const World& w, bool required) {
-  if (!required && !p.has("material")) return -1;
-  const std::string m = p.text("material");
-  const Index k = w.material_index(m);
-  if (k < 0) p.fail("material", "unknown material '" + m + "'");
-  return k;
 }
 
 class Extreme : public Probe {
@@ -347,115 +326,41 @@ class AspectRatio : public Probe {
   int d_;
 };
 
-// One number that an effect keeps: the air still in the bubble (BubbleWatch), the blood leaked
-// through breaches (Bleeding), the volume that entered or left (Inflow, Outflow). The effect is
-// looked up in the stepper's pipeline at each sample (probes hold no pointer into it); the loader
-// has checked that the scene lists it.
-template <typename E>
-class EffectValue : public Probe {
- public:
-  EffectValue(std::string name, double (*value)(const E&))
-      : name_(std::move(name)), value_(value) {}
-  std::vector<std::string> columns() const override { return {name_}; }
-  void sample(const World&, const Stepper& stepper, const StepReport&,
-              std::vector<double>& out) const override {
-    const E* e = find_effect<E>(stepper.pipeline());
-    out.push_back(e != nullptr ? value_(*e) : std::nan(""));
-  }
-
- private:
-  std::string name_;
-  double (*value_)(const E&);
-};
-
-// The probe `type` reading `value` of the effect `effect` (its scene name), which must be listed.
-template <typename E>
-std::unique_ptr<Probe> effect_value(const ParamReader& p, const Pipeline& pipeline,
-                                    const std::string& type, const std::string& effect,
-                                    double (*value)(const E&)) {
-  p.expect_keys({"type", "name"});
-  if (find_effect<E>(pipeline) == nullptr)
-    p.fail("type", type + " needs the " + effect + " effect");
-  return std::make_unique<EffectValue<E>>(p.text("name", type), value);
-}
-
 }  // namespace
 
-std::unique_ptr<Probe> make_probe(const ParamReader& p, const World& w, const Pipeline& pipeline) {
-  const std::string type = p.text("type");
-  const std::string name = p.text("name", type);
-  const int d = w.dimension();
-  if (type == "max_coordinate" || type == "min_coordinate") {
-    p.expect_keys({"type", "name", "material", "axis"});
-    return std::make_unique<Extreme>(name, material_of(p, w, true), axis_of(p, d),
-                                     type == "max_coordinate");
-  }
-  if (type == "centroid") {
-    p.expect_keys({"type", "name", "material"});
-    return std::make_unique<Centroid>(name, material_of(p, w, true), d);
-  }
-  if (type == "mean_velocity" || type == "aspect_ratio") {
-    p.expect_keys({"type", "name", "material"});
-    if (type == "aspect_ratio")
-      return std::make_unique<AspectRatio>(name, material_of(p, w, true), d);
-    return std::make_unique<MeanVelocity>(name, material_of(p, w, true), d);
-  }
-  if (type == "inflow_volume") {
-    return effect_value<Inflow>(p, pipeline, type, "inflow",
-                                [](const Inflow& e) { return e.volume(); });
-  }
-  if (type == "outflow_volume") {
-    return effect_value<Outflow>(p, pipeline, type, "outflow",
-                                 [](const Outflow& e) { return e.volume(); });
-  }
-  if (type == "bubble_air") {
-    return effect_value<BubbleWatch>(p, pipeline, type, "bubble", [](const BubbleWatch& e) {
-      return static_cast<double>(e.bubble_air());
-    });
-  }
-  if (type == "pressure_at") {
-    p.expect_keys({"type", "name", "point"});
-    return std::make_unique<PressureAt>(name, p.vector("point", d));
-  }
-  if (type == "kinetic_energy") {
-    p.expect_keys({"type", "name", "material"});
-    return std::make_unique<KineticEnergy>(name, material_of(p, w, false));
-  }
-  if (type == "max_density_error") {
-    p.expect_keys({"type", "name"});
-    return std::make_unique<MaxDensityError>(name);
-  }
-  if (type == "particle_count") {
-    p.expect_keys({"type", "name", "material"});
-    return std::make_unique<ParticleCount>(name, material_of(p, w, true));
-  }
-  if (type == "max_displacement") {
-    p.expect_keys({"type", "name", "material", "axis"});
-    return std::make_unique<MaxDisplacement>(name, material_of(p, w, true),
-                                             p.has("axis") ? axis_of(p, d) : -1);
-  }
-  if (type == "tool_wrench") {
-    p.expect_keys({"type", "name", "tool"});
-    const std::string tool = p.text("tool");
-    const int k = w.tools.find(tool);
-    if (k < 0) p.fail("tool", "unknown tool '" + tool + "'");
-    return std::make_unique<ToolWrench>(name, k, d);
-  }
-  if (type == "neck_area") {
-    p.expect_keys({"type", "name", "material", "tools"});
-    const auto index = tool_pair_named_by(p, w, "tools");
-    return std::make_unique<NeckArea>(name, material_of(p, w, true), index[0], index[1]);
-  }
-  if (type == "leaked_volume") {
-    return effect_value<Bleeding>(p, pipeline, type, "bleeding",
-                                  [](const Bleeding& e) { return e.leaked_volume(); });
-  }
-  p.fail("type",
-         "unknown probe type '" + type +
-             "' (expected max_coordinate, min_coordinate, centroid, pressure_at, kinetic_energy, "
-             "max_density_error, particle_count, max_displacement, tool_wrench, leaked_volume, "
-             "mean_velocity, aspect_ratio, bubble_air, inflow_volume, outflow_volume or "
-             "neck_area)");
+std::unique_ptr<Probe> extreme_coordinate_probe(std::string name, Index material, int axis,
+                                                bool largest) {
+  return std::make_unique<Extreme>(std::move(name), material, axis, largest);
+}
+std::unique_ptr<Probe> centroid_probe(std::string name, Index material, int dimension) {
+  return std::make_unique<Centroid>(std::move(name), material, dimension);
+}
+std::unique_ptr<Probe> mean_velocity_probe(std::string name, Index material, int dimension) {
+  return std::make_unique<MeanVelocity>(std::move(name), material, dimension);
+}
+std::unique_ptr<Probe> aspect_ratio_probe(std::string name, Index material, int dimension) {
+  return std::make_unique<AspectRatio>(std::move(name), material, dimension);
+}
+std::unique_ptr<Probe> pressure_at_probe(std::string name, const Vec3& point) {
+  return std::make_unique<PressureAt>(std::move(name), point);
+}
+std::unique_ptr<Probe> kinetic_energy_probe(std::string name, Index material) {
+  return std::make_unique<KineticEnergy>(std::move(name), material);
+}
+std::unique_ptr<Probe> max_density_error_probe(std::string name) {
+  return std::make_unique<MaxDensityError>(std::move(name));
+}
+std::unique_ptr<Probe> particle_count_probe(std::string name, Index material) {
+  return std::make_unique<ParticleCount>(std::move(name), material);
+}
+std::unique_ptr<Probe> max_displacement_probe(std::string name, Index material, int axis) {
+  return std::make_unique<MaxDisplacement>(std::move(name), material, axis);
+}
+std::unique_ptr<Probe> tool_wrench_probe(std::string name, int tool, int dimension) {
+  return std::make_unique<ToolWrench>(std::move(name), tool, dimension);
+}
+std::unique_ptr<Probe> neck_area_probe(std::string name, Index material, int tool_a, int tool_b) {
+  return std::make_unique<NeckArea>(std::move(name), material, tool_a, tool_b);
 }
 
 }  // namespace mps

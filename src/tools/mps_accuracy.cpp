@@ -91,9 +91,9 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/app/shear_wave.hpp"
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
-#include "mps_sim/validation/shear_wave.hpp"
 #include "scenes_dir.hpp"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <cstdio>
 #include <string>
 
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/effects/inflow_outflow.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {

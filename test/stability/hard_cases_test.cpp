@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
 
 namespace mps {
 namespace {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "mps_sim/core/tool_set.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 //    so only the tool's push changes it).
 #include <gtest/gtest.h>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {

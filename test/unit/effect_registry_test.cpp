@@ -1,7 +1,7 @@
 // An effect exists only if the scene lists it: a registered but unlisted effect is never
 // constructed and never called, a listed one is constructed once and called once per step, and
 // the pipeline holds exactly the listed effects in the registry's rank order.
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 
 #include <gtest/gtest.h>
 

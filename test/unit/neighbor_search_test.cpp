@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "mps_sim/core/domain.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/effects/elasticity.hpp"
 #include "mps_sim/ros/conversions.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps_sim {

@@ -15,10 +15,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/app/session.hpp"
 #include "mps_sim/effects/elasticity.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/session.hpp"
 
 namespace mps {
 namespace {

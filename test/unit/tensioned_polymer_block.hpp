@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/mps/operators.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps::test {

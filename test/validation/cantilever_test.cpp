@@ -19,7 +19,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {

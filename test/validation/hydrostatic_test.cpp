@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
 
 namespace mps {
 namespace {

@@ -7,8 +7,8 @@
 // Also: the wrench is exactly zero while the tool is out of the water.
 #include <gtest/gtest.h>
 
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
 
 namespace mps {
 namespace {

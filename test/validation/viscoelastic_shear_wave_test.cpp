@@ -13,9 +13,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/app/shear_wave.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/validation/shear_wave.hpp"
 
 namespace {
 

@@ -38,8 +38,7 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
-#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/effects/pipeline.hpp"
 
 namespace mps {
 
@@ -58,7 +57,6 @@ class Bleeding : public Effect {
   static constexpr const char* kWinding = "winding_number";  // w of the blood (last evaluated)
 
   Bleeding(World& world, Settings settings);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
   // The bleeding detector of a pipeline (nullptr if the scene lists none).
   static const Bleeding* of(const Pipeline& pipeline);
 

@@ -26,14 +26,12 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/mps/connected_parts.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class BubbleWatch : public Effect {
  public:
   BubbleWatch(World& world, Index air, Index liquid, double gone_share, const Vec3& up);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "bubble"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -30,7 +29,6 @@ class Contact : public Effect {
         distance_(distance),
         pushes_(std::move(pushes_material)),
         pushes_fluid_(pushes_fluid) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "contact"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

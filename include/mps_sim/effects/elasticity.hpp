@@ -60,7 +60,6 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -91,7 +90,6 @@ class Elasticity : public Effect {
   static constexpr const char* kDamage = "damage";  // share of the reference bonds broken, 0..1
 
   Elasticity(World& world, Settings settings);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "elasticity"; }
   void add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) override;

@@ -3,14 +3,12 @@
 #include <memory>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class Gravity : public Effect {
  public:
   explicit Gravity(const Vec3& g) : g_(g) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "gravity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -40,7 +39,6 @@ class Inflow : public Effect {
   // The cross-section is taken from the particles of `material` in the region (none: throws
   // std::invalid_argument).
   Inflow(World& world, const Settings& settings);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "inflow"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;
@@ -61,7 +59,6 @@ class Inflow : public Effect {
 class Outflow : public Effect {
  public:
   Outflow(World& world, Index material, const FlowBox& region);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "outflow"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

@@ -40,7 +40,6 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/pressure/capillary_pressure.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -58,7 +57,6 @@ class SurfaceTension : public Effect {
   static constexpr const char* kSurfacePressure = "surface_pressure";
 
   SurfaceTension(World& world, Settings settings);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "surface_tension"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

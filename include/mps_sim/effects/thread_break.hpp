@@ -16,7 +16,6 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/mps/connected_parts.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -28,7 +27,6 @@ class ThreadBreak : public Effect {
         tool_b_(tool_b),
         reach_(reach),
         initial_separation_(initial_separation) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "thread_break"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

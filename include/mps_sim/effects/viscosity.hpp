@@ -11,14 +11,12 @@
 #include <memory>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class Viscosity : public Effect {
  public:
   explicit Viscosity(bool mirror) : mirror_(mirror) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscosity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

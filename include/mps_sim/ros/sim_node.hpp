@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "mps_sim/Cut.h"
+#include "mps_sim/app/session.hpp"
 #include "mps_sim/io/particle_surface.hpp"
-#include "mps_sim/sim/session.hpp"
 
 namespace mps_sim {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "mps_sim/core/world.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/io/particle_surface.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/sim/probes.hpp"
 #include "mps_sim/sim/stepper.hpp"
 

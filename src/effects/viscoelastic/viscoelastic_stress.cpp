@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iterator>
 
-#include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/effects/viscoelastic/log_conformation.hpp"
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/renormalisation.hpp"
@@ -17,62 +16,26 @@ constexpr int kRow[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 }  // namespace
 
-std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
-                      "modulus", "epsilon", "materials", "formulation", "surface_traction",
-                      "artificial_stress", "wall_surface_pressure", "velocity_gradient"});
-  const std::string model = params.text("model");
-  const double lambda = params.positive("relaxation_time");
-  const double mu0 = params.positive("polymer_viscosity");
-  std::unique_ptr<ConstitutiveModel> m;
-  if (model == "ucm") {
-    m = std::make_unique<UpperConvectedMaxwell>(lambda, mu0);
-  } else if (model == "giesekus") {
-    const double alpha = params.number("alpha");
-    if (!(alpha >= 0.0 && alpha <= 1.0)) params.fail("alpha", "must lie in [0, 1]");
-    m = std::make_unique<GiesekusModel>(lambda, alpha, mu0);
-  } else if (model == "larson") {
-    const double zeta = params.number("zeta");
-    if (!(zeta >= 0.0 && zeta <= 1.0)) params.fail("zeta", "must lie in [0, 1]");
-    m = std::make_unique<LarsonModel>(lambda, zeta, params.positive("modulus"), mu0);
-  } else if (model == "ptt") {
-    const double epsilon = params.number("epsilon");
-    if (!(epsilon >= 0.0)) params.fail("epsilon", "must be >= 0");
-    m = std::make_unique<PhanThienTannerModel>(lambda, epsilon, mu0);
-  } else {
-    params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus, larson or ptt)");
+std::unique_ptr<ConstitutiveModel> ViscoelasticStress::make_model(const Settings& s) {
+  const double lambda = s.relaxation_time, mu0 = s.polymer_viscosity;
+  switch (s.model) {
+    case Model::Giesekus:
+      return std::make_unique<GiesekusModel>(lambda, s.alpha, mu0);
+    case Model::Larson:
+      return std::make_unique<LarsonModel>(lambda, s.zeta, s.modulus, mu0);
+    case Model::PhanThienTanner:
+      return std::make_unique<PhanThienTannerModel>(lambda, s.epsilon, mu0);
+    case Model::UpperConvectedMaxwell:
+      break;
   }
-  const std::string formulation = params.text("formulation", "stress");
-  if (formulation != "stress" && formulation != "log_conformation") {
-    params.fail("formulation", "expected stress or log_conformation (got '" + formulation + "')");
-  }
-  const double artificial = params.number("artificial_stress", 0.0);
-  if (!(artificial >= 0.0 && artificial <= 1.0)) {
-    params.fail("artificial_stress", "must lie in [0, 1] (Monaghan's eps; 0.2-0.3 is usual)");
-  }
-  const std::string traction = params.text("surface_traction", "false");
-  if (traction != "false" && traction != "true" && traction != "pressure") {
-    params.fail("surface_traction", "expected false, true or pressure (got '" + traction + "')");
-  }
-  const bool wall_pressure = params.flag("wall_surface_pressure", true);
-  if (params.has("wall_surface_pressure") && traction != "pressure") {
-    params.fail("wall_surface_pressure", "is for surface_traction: pressure");
-  }
-  const std::string gradient = params.text("velocity_gradient", "mps");
-  if (gradient != "mps" && gradient != "renormalised") {
-    params.fail("velocity_gradient", "expected mps or renormalised (got '" + gradient + "')");
-  }
-  std::vector<char> carries = listed_fluids(params, world, "materials");
-  auto effect = std::make_unique<ViscoelasticStress>(
-      world, std::move(m), std::move(carries),
-      formulation == "stress" ? Formulation::Stress : Formulation::LogConformation,
-      traction == "true"       ? SurfaceTraction::Symmetric
-      : traction == "pressure" ? SurfaceTraction::Pressure
-                               : SurfaceTraction::None,
-      artificial);
-  effect->wall_surface_pressure_ = wall_pressure;
-  effect->renormalised_gradient_ = gradient == "renormalised";
-  return effect;
+  return std::make_unique<UpperConvectedMaxwell>(lambda, mu0);
+}
+
+ViscoelasticStress::ViscoelasticStress(World& world, const Settings& settings)
+    : ViscoelasticStress(world, make_model(settings), settings.materials, settings.formulation,
+                         settings.surface_traction, settings.artificial_stress) {
+  wall_surface_pressure_ = settings.wall_surface_pressure;
+  renormalised_gradient_ = settings.velocity_gradient == VelocityGradient::Renormalised;
 }
 
 ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,

@@ -65,7 +65,6 @@
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/effects/viscoelastic/constitutive_model.hpp"
 #include "mps_sim/pressure/capillary_pressure.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
@@ -85,12 +84,34 @@ class ViscoelasticStress : public Effect {
   // The free surface: none (difference form), symmetric (surface_traction: true), or the
   // pressure n.tau.n held on it (surface_traction: pressure).
   enum class SurfaceTraction { None, Symmetric, Pressure };
+  enum class Model { UpperConvectedMaxwell, Giesekus, Larson, PhanThienTanner };
+  // The velocity gradient L: the plain MPS gradient, or renormalised (see the header comment).
+  enum class VelocityGradient { Mps, Renormalised };
+
+  struct Settings {
+    Model model = Model::UpperConvectedMaxwell;
+    double relaxation_time = 0.0;    // lambda (s)
+    double polymer_viscosity = 0.0;  // mu0 (Pa s)
+    double alpha = 0.0;              // Giesekus mobility (Eq. 35)
+    double zeta = 0.0;               // Larson (Eq. 36)
+    double modulus = 0.0;            // Larson's G (Pa)
+    double epsilon = 0.0;            // Phan-Thien-Tanner
+    std::vector<char> materials;     // per material: carries polymer stress
+    Formulation formulation = Formulation::Stress;
+    SurfaceTraction surface_traction = SurfaceTraction::None;
+    double artificial_stress = 0.0;     // Monaghan's eps (0: none)
+    bool wall_surface_pressure = true;  // surface_traction: pressure only
+    VelocityGradient velocity_gradient = VelocityGradient::Mps;
+  };
+  // The constitutive model the settings name.
+  static std::unique_ptr<ConstitutiveModel> make_model(const Settings& settings);
+
+  ViscoelasticStress(World& world, const Settings& settings);
 
   ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
                      std::vector<char> carries_stress, Formulation formulation,
                      SurfaceTraction surface_traction = SurfaceTraction::None,
                      double artificial_stress = 0.0);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscoelasticity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

@@ -1,4 +1,4 @@
-#include "mps_sim/effects/material_keys.hpp"
+#include "mps_sim/scene/material_keys.hpp"
 
 namespace mps {
 

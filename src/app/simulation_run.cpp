@@ -1,4 +1,4 @@
-#include "mps_sim/sim/simulation_run.hpp"
+#include "mps_sim/app/simulation_run.hpp"
 
 #include <chrono>
 #include <cstdio>

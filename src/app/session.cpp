@@ -1,4 +1,4 @@
-#include "mps_sim/sim/session.hpp"
+#include "mps_sim/app/session.hpp"
 
 #include <stdexcept>
 
