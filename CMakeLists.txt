@@ -36,28 +36,48 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES mps_core mps_ros
+  LIBRARIES mps_core mps_mps mps_pressure mps_effects mps_sim mps_io mps_scene mps_app mps_ros
   CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
 )
 
-# ---- the ROS-free core engine -------------------------------------------------------------------
-add_library(mps_core
-  src/core/particles.cpp
-  src/core/world.cpp
+# ---- the ROS-free engine: one library per layer, each linking only the layers below ------------
+# (docs/architecture.md). Linked with --no-undefined, so a call into a layer above fails to link;
+# test/layers/check_layers.py (CTest unit_layers) checks the includes against the same order.
+# mps_layer(NAME SOURCES... [PUBLIC libs...] [PRIVATE libs...])
+function(mps_layer name)
+  cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_include_directories(${name} PUBLIC include)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
+
+mps_layer(mps_core
   src/core/events.cpp
+  src/core/particles.cpp
   src/core/tool_set.cpp
+  src/core/world.cpp
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+mps_layer(mps_mps
   src/mps/neighbor_search.cpp
   src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
   src/mps/surface_mesh.cpp
+  PUBLIC mps_core)
+mps_layer(mps_pressure
+  src/pressure/amg_cg_solver.cpp
   src/pressure/capillary_pressure.cpp
+  src/pressure/cg_solver.cpp
+  src/pressure/cholmod_solver.cpp
   src/pressure/ppe_system.cpp
   src/pressure/pressure_projection.cpp
-  src/pressure/surface_detector.cpp
   src/pressure/pressure_solver.cpp
-  src/pressure/cholmod_solver.cpp
-  src/pressure/cg_solver.cpp
-  src/pressure/amg_cg_solver.cpp
+  src/pressure/surface_detector.cpp
+  PUBLIC mps_mps
+  PRIVATE ${CHOLMOD_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX)
+target_include_directories(mps_pressure PRIVATE ${CHOLMOD_INCLUDE_DIR} ${HYPRE_INCLUDE_DIR})
+mps_layer(mps_effects
   src/effects/bleeding.cpp
   src/effects/bubble_watch.cpp
   src/effects/contact.cpp
@@ -66,44 +86,49 @@ add_library(mps_core
   src/effects/inflow_outflow.cpp
   src/effects/surface_tension.cpp
   src/effects/thread_break.cpp
-  src/effects/viscosity.cpp
   src/effects/viscoelastic/constitutive_model.cpp
   src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp
+  src/effects/viscosity.cpp
+  PUBLIC mps_pressure)
+mps_layer(mps_sim
+  src/sim/particle_collision.cpp
+  src/sim/probes.cpp
+  src/sim/stepper.cpp
+  src/sim/time_step.cpp
+  src/sim/tool_wrench.cpp
+  PUBLIC mps_effects)
+mps_layer(mps_io
+  src/io/csv_writer.cpp
+  src/io/particle_surface.cpp
+  src/io/vtu_writer.cpp
+  PUBLIC mps_mps
+  PRIVATE OpenVDB::openvdb)
+mps_layer(mps_scene
   src/scene/effect_readers.cpp
   src/scene/effect_registry.cpp
   src/scene/image_geometry.cpp
-  src/scene/material_keys.cpp
-  src/scene/probe_reader.cpp
   src/scene/level_set_shape.cpp
+  src/scene/material_keys.cpp
   src/scene/mesh_geometry.cpp
   src/scene/param_reader.cpp
-  src/scene/shapes.cpp
+  src/scene/probe_reader.cpp
   src/scene/scene_loader.cpp
+  src/scene/shapes.cpp
   src/scene/urdf_tool.cpp
-  src/sim/particle_collision.cpp
-  src/sim/stepper.cpp
-  src/sim/time_step.cpp
-  src/sim/probes.cpp
-  src/sim/tool_wrench.cpp
-  src/io/vtu_writer.cpp
-  src/io/csv_writer.cpp
-  src/io/particle_surface.cpp
+  PUBLIC mps_sim mps_io yaml-cpp
+  PRIVATE OpenVDB::openvdb assimp::assimp ${urdfdom_LIBRARIES} ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})
+target_include_directories(mps_scene PRIVATE ${urdfdom_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
+mps_layer(mps_app
   src/app/session.cpp
   src/app/simulation_run.cpp
-)
-target_include_directories(mps_core PUBLIC include ${CHOLMOD_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_include_directories(mps_core PRIVATE ${NIFTI_INCLUDE_DIR} ${HYPRE_INCLUDE_DIR})
-target_link_libraries(mps_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY}
-  ${urdfdom_LIBRARIES})
-target_link_libraries(mps_core PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI2_LIBRARY}
-  ${ZNZ_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX)
-target_compile_options(mps_core PRIVATE -Wall -Wextra)
+  PUBLIC mps_scene)
 
-# ---- the ROS layer: a thin wrapper around the core --------------------------------------------------
+# ---- the ROS layer: a thin wrapper around the engine -------------------------------------------
 add_library(mps_ros src/ros/conversions.cpp src/ros/sim_node.cpp)
 target_include_directories(mps_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(mps_ros PUBLIC mps_core ${catkin_LIBRARIES})
+target_link_libraries(mps_ros PUBLIC mps_app ${catkin_LIBRARIES})
+target_link_options(mps_ros PRIVATE -Wl,--no-undefined)
 add_dependencies(mps_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(mps_ros PRIVATE -Wall -Wextra)
 
@@ -114,27 +139,28 @@ target_link_libraries(mps_sim_nodelet mps_ros)
 
 # ---- tools ------------------------------------------------------------------------------------------
 add_executable(mps_run src/tools/mps_run.cpp)
-target_link_libraries(mps_run mps_core)
+target_link_libraries(mps_run mps_app)
 
 find_package(benchmark QUIET)
 add_executable(mps_bench src/tools/mps_bench.cpp)
-target_link_libraries(mps_bench mps_core)
+target_link_libraries(mps_bench mps_app)
 
 add_executable(mps_accuracy src/tools/mps_accuracy.cpp)
-target_link_libraries(mps_accuracy mps_core)
+target_link_libraries(mps_accuracy mps_app)
 
 # ---- fuzzing (scripts/fuzz.sh): clang with -fsanitize=fuzzer-no-link,address,undefined ----------
 option(MPS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(MPS_BUILD_FUZZERS)
   add_executable(scene_loader_fuzzer fuzz/scene_loader_fuzzer.cpp)
-  target_link_libraries(scene_loader_fuzzer mps_core)
+  target_link_libraries(scene_loader_fuzzer mps_app)
   target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)
   add_executable(geometry_loader_fuzzer fuzz/geometry_loader_fuzzer.cpp)
-  target_link_libraries(geometry_loader_fuzzer mps_core)
+  target_link_libraries(geometry_loader_fuzzer mps_scene)
   target_link_options(geometry_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
-install(TARGETS mps_core mps_ros mps_sim_node mps_sim_nodelet mps_run mps_bench mps_accuracy
+install(TARGETS mps_core mps_mps mps_pressure mps_effects mps_sim mps_io mps_scene mps_app mps_ros
+  mps_sim_node mps_sim_nodelet mps_run mps_bench mps_accuracy
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

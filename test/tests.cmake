@@ -36,7 +36,7 @@ function(mps_add_test name label)
     return()  # catkin already warned that gtest is missing
   endif()
   # catkin links GTest::gtest with the plain signature, so the plain signature is used here too.
-  target_link_libraries(${name} mps_core GTest::gtest_main)
+  target_link_libraries(${name} mps_app GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${name}
@@ -44,6 +44,16 @@ function(mps_add_test name label)
 endfunction()
 
 # ---- unit: small, fast checks of one piece each against an independent answer ------------------
+# The layers point down only (docs/architecture.md): no include of a layer above or beside.
+add_test(NAME unit_layers
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+# The check itself fails on a tree whose core/ includes sim/.
+add_test(NAME unit_layers_catches_upward
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/layers/check_layers.py
+          ${PROJECT_SOURCE_DIR}/test/layers/upward_include)
+set_tests_properties(unit_layers unit_layers_catches_upward PROPERTIES LABELS "unit" TIMEOUT 60)
+set_tests_properties(unit_layers_catches_upward PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/upward.hpp: core/ includes mps_sim/sim/")
 mps_add_test(unit_neighbor_search unit test/unit/neighbor_search_test.cpp TIMEOUT 60)
 mps_add_test(unit_reference_density unit test/unit/reference_density_test.cpp TIMEOUT 60)
 mps_add_test(unit_operators unit test/unit/operators_test.cpp TIMEOUT 60)
