@@ -5,10 +5,13 @@
 
 namespace mps {
 
-BubbleWatch::BubbleWatch(World& world, Index air, Index liquid, double gone_share, const Vec3& up)
-    : air_(air), liquid_(liquid), gone_share_(gone_share), up_(up) {
+BubbleWatch::BubbleWatch(World& world, const Settings& settings)
+    : air_(settings.air),
+      liquid_(settings.liquid),
+      gone_share_(settings.gone_share),
+      up_(settings.up.normalized()) {
   world.particles.add_scalar_field(kRelease);
-  for (const auto m : world.particles.material) initial_air_ += m == air;
+  for (const auto m : world.particles.material) initial_air_ += m == air_;
   bubble_air_ = initial_air_;
 }
 

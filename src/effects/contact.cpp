@@ -5,6 +5,17 @@
 
 namespace mps {
 
+Contact::Contact(const World& world, const Settings& settings)
+    : stiffness_(settings.stiffness),
+      distance_(settings.distance * world.spacing),
+      pushes_(settings.bodies),
+      pushes_fluid_(false) {
+  for (std::size_t m = 0; m < pushes_.size(); ++m) {
+    pushes_fluid_ =
+        pushes_fluid_ || (pushes_[m] && world.materials[m].behaviour == Behaviour::Fluid);
+  }
+}
+
 void Contact::find_candidates(const World& world, const NeighborSearch& neighbors,
                               ParticleKind kind) {
   // Pairs that can come into reach within this step: closer than the contact distance plus l0

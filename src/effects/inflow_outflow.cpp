@@ -103,8 +103,8 @@ TimeStepLimit Inflow::time_step_limit(const World& world) const {
   return {0.5 * l0_ / (settings_.speed * (1.0 + settings_.amplitude)), "inflow"};
 }
 
-Outflow::Outflow(World& world, Index material, const FlowBox& region)
-    : material_(material), region_(region) {
+Outflow::Outflow(World& world, const Settings& settings)
+    : material_(settings.material), region_(settings.region) {
   if (!world.particles.has_field(kRelease)) world.particles.add_scalar_field(kRelease);
 }
 

@@ -2,6 +2,15 @@
 
 namespace mps {
 
+ThreadBreak::ThreadBreak(const World& world, const Settings& settings)
+    : material_(settings.material),
+      tool_a_(settings.tools[0]),
+      tool_b_(settings.tools[1]),
+      reach_(settings.reach * world.spacing),
+      initial_separation_(
+          (world.tools.tool(tool_b_).pose.position - world.tools.tool(tool_a_).pose.position)
+              .norm()) {}
+
 bool ThreadBreak::bridged(const EffectContext& ctx) {
   const World& w = ctx.world;
   const auto& p = w.particles;

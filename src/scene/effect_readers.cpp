@@ -36,7 +36,9 @@ FlowBox read_flow_box(const ParamReader& params, const World& world) {
 
 std::unique_ptr<Effect> read_gravity(const ParamReader& params, World& world) {
   params.expect_keys({"type", "g"});
-  return std::make_unique<Gravity>(params.vector("g", world.dimension()));
+  Gravity::Settings s;
+  s.g = params.vector("g", world.dimension());
+  return std::make_unique<Gravity>(s);
 }
 
 std::unique_ptr<Effect> read_viscosity(const ParamReader& params, World& world) {
@@ -46,7 +48,9 @@ std::unique_ptr<Effect> read_viscosity(const ParamReader& params, World& world) 
   if (no_slip != "mirror" && no_slip != "wall_velocity") {
     params.fail("no_slip", "expected mirror or wall_velocity (got '" + no_slip + "')");
   }
-  return std::make_unique<Viscosity>(no_slip == "mirror");
+  Viscosity::Settings s;
+  s.no_slip = no_slip == "mirror" ? Viscosity::NoSlip::Mirror : Viscosity::NoSlip::WallVelocity;
+  return std::make_unique<Viscosity>(s);
 }
 
 std::unique_ptr<Effect> read_surface_tension(const ParamReader& params, World& world) {
@@ -199,28 +203,24 @@ std::unique_ptr<Effect> read_contact(const ParamReader& params, World& world) {
   if (std::none_of(pushes.begin(), pushes.end(), [](char c) { return c != 0; })) {
     params.fail("bodies", "no material for the tools to push (no elastic solid, no bodies list)");
   }
-  double k = 0.0;
+  Contact::Settings s;
   if (params.has("stiffness") || stiffest <= 0.0) {
-    k = params.positive("stiffness");
+    s.stiffness = params.positive("stiffness");
   } else {
-    k = stiffest * std::pow(world.spacing, d - 2);
+    s.stiffness = stiffest * std::pow(world.spacing, d - 2);
   }
-  const double distance = params.positive("distance", 1.0) * world.spacing;
-  bool fluid = false;
-  for (std::size_t m = 0; m < pushes.size(); ++m) {
-    fluid = fluid || (pushes[m] && world.materials[m].behaviour == Behaviour::Fluid);
-  }
-  return std::make_unique<Contact>(k, distance, std::move(pushes), fluid);
+  s.distance = params.positive("distance", 1.0);
+  s.bodies = std::move(pushes);
+  return std::make_unique<Contact>(world, s);
 }
 
 std::unique_ptr<Effect> read_thread_break(const ParamReader& params, World& world) {
   params.expect_keys({"type", "material", "tools", "reach"});
-  const Index material = fluid_named_by(params, world, "material");
-  const auto index = tool_pair_named_by(params, world, "tools");
-  const double reach = params.positive("reach", 3.0) * world.spacing;
-  const double separation =
-      (world.tools.tool(index[1]).pose.position - world.tools.tool(index[0]).pose.position).norm();
-  return std::make_unique<ThreadBreak>(material, index[0], index[1], reach, separation);
+  ThreadBreak::Settings s;
+  s.material = fluid_named_by(params, world, "material");
+  s.tools = tool_pair_named_by(params, world, "tools");
+  s.reach = params.positive("reach", 3.0);
+  return std::make_unique<ThreadBreak>(world, s);
 }
 
 std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world) {
@@ -251,7 +251,8 @@ std::unique_ptr<Effect> read_bubble(const ParamReader& params, World& world) {
   Vec3 up = params.vector("up", d, d == 2 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0));
   if (!(up.norm() > 0.0)) params.fail("up", "must not be zero");
   if (gone_share < 0.0 || gone_share >= 1.0) params.fail("gone_share", "must be in [0, 1)");
-  return std::make_unique<BubbleWatch>(world, air, liquid, gone_share, up.normalized());
+  BubbleWatch::Settings s{air, liquid, gone_share, up};
+  return std::make_unique<BubbleWatch>(world, s);
 }
 
 std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world) {
@@ -282,8 +283,10 @@ std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world) {
 
 std::unique_ptr<Effect> read_outflow(const ParamReader& params, World& world) {
   params.expect_keys({"type", "material", "region"});
-  return std::make_unique<Outflow>(world, fluid_named_by(params, world, "material"),
-                                   read_flow_box(params, world));
+  Outflow::Settings s;
+  s.material = fluid_named_by(params, world, "material");
+  s.region = read_flow_box(params, world);
+  return std::make_unique<Outflow>(world, s);
 }
 
 }  // namespace mps

@@ -11,7 +11,6 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "mps_sim/effects/gravity.hpp"
 #include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
@@ -892,10 +891,9 @@ Domain automatic_domain(const World& w, const Pipeline& pipeline,
   domain.min = lo - 3.0 * size;
   domain.max = hi + 3.0 * size;
   for (const auto& e : pipeline) {
-    const auto* gravity = dynamic_cast<const Gravity*>(e.get());
-    if (!gravity) continue;
+    const Vec3 acceleration = e->uniform_acceleration();
     for (int a = 0; a < d; ++a) {
-      const double g = gravity->g()[a];
+      const double g = acceleration[a];
       if (g == 0.0) continue;
       const double rise =
           std::min(stability.max_speed * stability.max_speed / (2.0 * std::abs(g)), 10.0 * size[a]);

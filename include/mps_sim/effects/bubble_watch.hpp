@@ -31,7 +31,13 @@ namespace mps {
 
 class BubbleWatch : public Effect {
  public:
-  BubbleWatch(World& world, Index air, Index liquid, double gone_share, const Vec3& up);
+  struct Settings {
+    Index air = -1;           // material of the bubble
+    Index liquid = -1;        // the water
+    double gone_share = 0.1;  // of the initial air, left in the bubble when it is gone
+    Vec3 up = Vec3::UnitY();  // vertical (normalised here; not zero)
+  };
+  BubbleWatch(World& world, const Settings& settings);
 
   std::string name() const override { return "bubble"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

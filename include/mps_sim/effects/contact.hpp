@@ -24,11 +24,12 @@ namespace mps {
 
 class Contact : public Effect {
  public:
-  Contact(double stiffness, double distance, std::vector<char> pushes_material, bool pushes_fluid)
-      : stiffness_(stiffness),
-        distance_(distance),
-        pushes_(std::move(pushes_material)),
-        pushes_fluid_(pushes_fluid) {}
+  struct Settings {
+    double stiffness = 0.0;    // k (N/m; 2D: Pa)
+    double distance = 1.0;     // d_c, in l0
+    std::vector<char> bodies;  // per material: pushed by the tools
+  };
+  Contact(const World& world, const Settings& settings);
 
   std::string name() const override { return "contact"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;

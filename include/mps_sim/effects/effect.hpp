@@ -82,6 +82,9 @@ class Effect {
   // (Laplace's, the polymer's n.tau.n): the pressure projection holds free-surface particles at
   // their sum and solves for the capillary pressure (pressure/capillary_pressure.hpp).
   virtual std::vector<std::string> surface_pressure_fields() const { return {}; }
+  // The uniform acceleration this effect gives every moving particle (gravity; zero for the
+  // others): the automatic domain leaves room for a jet thrown against it.
+  virtual Vec3 uniform_acceleration() const { return Vec3::Zero(); }
 };
 
 }  // namespace mps

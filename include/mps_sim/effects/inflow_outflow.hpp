@@ -58,7 +58,11 @@ class Inflow : public Effect {
 
 class Outflow : public Effect {
  public:
-  Outflow(World& world, Index material, const FlowBox& region);
+  struct Settings {
+    Index material = 0;
+    FlowBox region;
+  };
+  Outflow(World& world, const Settings& settings);
 
   std::string name() const override { return "outflow"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

@@ -11,6 +11,7 @@
 //   stretch = |o_b - o_a| - |o_b - o_a|(t = 0),   o = the two tools' frame origins,
 // how far the grips have moved apart. It fires once.
 // Scene keys: material (the fluid), tools ([a, b]), reach (in l0, default 3).
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -21,12 +22,13 @@ namespace mps {
 
 class ThreadBreak : public Effect {
  public:
-  ThreadBreak(Index material, int tool_a, int tool_b, double reach, double initial_separation)
-      : material_(material),
-        tool_a_(tool_a),
-        tool_b_(tool_b),
-        reach_(reach),
-        initial_separation_(initial_separation) {}
+  struct Settings {
+    Index material = -1;         // the fluid
+    std::array<int, 2> tools{};  // the tools that hold the thread
+    double reach = 3.0;          // in l0
+  };
+  // The stretch is measured from the tools' separation now.
+  ThreadBreak(const World& world, const Settings& settings);
 
   std::string name() const override { return "thread_break"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

@@ -16,7 +16,11 @@ namespace mps {
 
 class Viscosity : public Effect {
  public:
-  explicit Viscosity(bool mirror) : mirror_(mirror) {}
+  enum class NoSlip { Mirror, WallVelocity };
+  struct Settings {
+    NoSlip no_slip = NoSlip::Mirror;
+  };
+  explicit Viscosity(const Settings& settings) : mirror_(settings.no_slip == NoSlip::Mirror) {}
 
   std::string name() const override { return "viscosity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
