@@ -11,11 +11,12 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "mps_sim/effects/gravity.hpp"
+#include "mps_sim/mps/reference_density.hpp"
 #include "mps_sim/scene/image_geometry.hpp"
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
 #include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/scene/probe_reader.hpp"
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/scene/shapes.hpp"
 #include "mps_sim/scene/urdf_tool.hpp"
@@ -890,10 +891,9 @@ Domain automatic_domain(const World& w, const Pipeline& pipeline,
   domain.min = lo - 3.0 * size;
   domain.max = hi + 3.0 * size;
   for (const auto& e : pipeline) {
-    const auto* gravity = dynamic_cast<const Gravity*>(e.get());
-    if (!gravity) continue;
+    const Vec3 acceleration = e->uniform_acceleration();
     for (int a = 0; a < d; ++a) {
-      const double g = gravity->g()[a];
+      const double g = acceleration[a];
       if (g == 0.0) continue;
       const double rise =
           std::min(stability.max_speed * stability.max_speed / (2.0 * std::abs(g)), 10.0 * size[a]);
@@ -924,7 +924,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   w.spacing = r.positive("spacing");
   scene.duration = r.positive("duration", 1.0);
   w.radii = read_kernel(r);
-  w.update_reference_density();
+  update_reference_density(w);
   w.materials = read_materials(r, d);
 
   StepperSettings settings;
