@@ -1,4 +1,5 @@
-<!-- Records the node's outputs: status, the four clouds, every tool's wrench, bleeding events.
+<!-- Records the node's outputs: status, the four clouds, every tool's wrench and frame (tf),
+     bleeding and other events.
 
        roslaunch mps_sim record.launch output:=/tmp/run.bag      one file, exactly that name
        roslaunch mps_sim record.launch prefix:=/tmp/mps_sim      /tmp/mps_sim_<date>.bag
@@ -8,7 +9,7 @@
 <launch>
   <arg name="output" default=""/>
   <arg name="prefix" default="mps_sim"/>
-  <arg name="topics" default="/status /clouds/fluid /clouds/solid /clouds/elastic /clouds/tools /bleeding"/>
+  <arg name="topics" default="/status /clouds/fluid /clouds/solid /clouds/elastic /clouds/tools /bleeding /events /tf /tf_static"/>
   <arg name="wrenches" default="/tools/.*/wrench"/>   <!-- a regular expression -->
 
   <node if="$(eval output != '')" pkg="rosbag" type="record" name="record_outputs" output="screen"

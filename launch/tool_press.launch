@@ -12,7 +12,7 @@
      slower than real time falls behind (status.lag) and catches up after the bag has ended. -->
 <launch>
   <arg name="scene" default="$(find mps_sim)/config/scenes/tool_press_2d.yaml"/>
-  <arg name="mode" default="realtime"/>            <!-- realtime | lockstep -->
+  <arg name="mode" default="realtime"/>            <!-- realtime | interactive | lockstep -->
   <arg name="pose_source" default="topic"/>        <!-- topic | tf -->
   <!-- probe_press_topic.bag (PoseStamped on /tools/probe/pose) or probe_press_tf.bag (/tf) -->
   <arg name="bag" default="$(find mps_sim)/test/data/bags/probe_press_$(arg pose_source).bag"/>

@@ -1,11 +1,15 @@
 # State of the simulation, published at ~status_rate.
 std_msgs/Header header
 string scene
-string mode                       # realtime | lockstep
+string mode                       # realtime | interactive | lockstep
 bool paused
+bool slow_motion                  # interactive: the engine is slower than the wall clock, so
+                                  # simulated time runs at real_time_factor of it (tools follow
+                                  # their newest poses)
 float64 sim_time                  # s since the simulation started
 float64 real_time_factor          # simulated s per wall s, over the last status period
-float64 lag                       # s the simulation is behind ROS time (realtime mode)
+float64 lag                       # realtime: s the simulation is behind ROS time (less delay);
+                                  # interactive: simulated s the last tick could not do
 float64 dt                        # last time step (s)
 string dt_bound                   # which limit set it: fixed, max_dt, courant, viscous, rollback
 uint32 substeps                   # steps taken since the last status

@@ -53,6 +53,13 @@ std::string ToolSet::add_pose(int k, double time, Pose pose) {
   return "";
 }
 
+std::string ToolSet::follow(int k, double now, double by, const Pose& pose) {
+  Tool& tool = tools_.at(k);
+  tool.timeline.clear();
+  tool.last = {now, tool.pose};
+  return add_pose(k, by, pose);
+}
+
 void ToolSet::place(World& world, int k, const Pose& pose) {
   Tool& tool = tools_.at(k);
   tool.pose = pose;

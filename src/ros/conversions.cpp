@@ -34,6 +34,20 @@ geometry_msgs::Pose to_msg(const mps::Pose& pose) {
   return m;
 }
 
+geometry_msgs::TransformStamped to_transform(const mps::Pose& pose, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  const geometry_msgs::Pose p = to_msg(pose);
+  t.transform.translation.x = p.position.x;
+  t.transform.translation.y = p.position.y;
+  t.transform.translation.z = p.position.z;
+  t.transform.rotation = p.orientation;
+  return t;
+}
+
 geometry_msgs::Wrench to_msg(const mps::Wrench& w) {
   geometry_msgs::Wrench m;
   m.force.x = w.force.x();

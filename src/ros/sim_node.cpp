@@ -34,6 +34,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   if (pose_source_ == "tf") {
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+  } else {
+    tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   }
   diagnostics_.setHardwareID("mps_sim");
   diagnostics_.add("simulation", this, &SimNode::diagnose);
@@ -43,7 +45,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   wall_at_status_ = ros::WallTime::now();
   ROS_INFO_STREAM("mps_sim: scene " << session_->scene().name << " (" << scene_file_ << "), "
                                     << session_->world().particles.size() << " particles, "
-                                    << tools_.size() << " tools, mode " << mode_ << ", poses from "
+                                    << tools_.size() << " tools, mode " << mode_name_ << ", poses from "
                                     << pose_source_);
 }
 
@@ -58,7 +60,7 @@ void SimNode::read_parameters() {
     throw std::runtime_error("parameter " + pnh_.resolveName("surface_materials") +
                              " must be a list of material names, e.g. [blood, wall]");
   }
-  pnh_.param<std::string>("mode", mode_, "realtime");
+  pnh_.param<std::string>("mode", mode_name_, "realtime");
   pnh_.param<std::string>("pose_source", pose_source_, "topic");
   pnh_.param<std::string>("world_frame", world_frame_, "world");
   pnh_.param("rate", rate_, 100.0);
@@ -73,9 +75,15 @@ void SimNode::read_parameters() {
   if (!(step_budget_ > 0.0)) {
     throw std::runtime_error("parameter " + pnh_.resolveName("step_budget") + " must be > 0");
   }
-  if (mode_ != "realtime" && mode_ != "lockstep") {
-    throw std::runtime_error("parameter " + pnh_.resolveName("mode") + ": '" + mode_ +
-                             "' is not realtime or lockstep");
+  if (mode_name_ == "realtime") {
+    mode_ = TimeMode::Realtime;
+  } else if (mode_name_ == "interactive") {
+    mode_ = TimeMode::Interactive;
+  } else if (mode_name_ == "lockstep") {
+    mode_ = TimeMode::Lockstep;
+  } else {
+    throw std::runtime_error("parameter " + pnh_.resolveName("mode") + ": '" + mode_name_ +
+                             "' is not realtime, interactive or lockstep");
   }
   if (pose_source_ != "topic" && pose_source_ != "tf") {
     throw std::runtime_error("parameter " + pnh_.resolveName("pose_source") + ": '" + pose_source_ +
@@ -191,7 +199,7 @@ void SimNode::on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg) {
     return;
   }
   accept_pose(tool, msg->header.stamp, msg->pose);
-  if (mode_ == "lockstep") advance_lockstep();
+  if (mode_ == TimeMode::Lockstep) advance_lockstep();
 }
 
 void SimNode::accept_pose(int tool, const ros::Time& stamp, const geometry_msgs::Pose& msg) {
@@ -222,15 +230,37 @@ void SimNode::accept_pose(int tool, const ros::Time& stamp, const geometry_msgs:
       return;
     }
   }
-  // A stamp in the past of the simulation is applied now.
-  const double when = std::max(t, session_->world().time + 1e-9);
-  const std::string why = tools.add_pose(tool, when, pose);
-  if (!why.empty()) {
-    warn("pose of tool " + name + " rejected: " + why);
-    return;
+  if (mode_ == TimeMode::Interactive) {
+    follow_newest(tool, pose);
+  } else {
+    // A stamp in the past of the simulation is applied now.
+    const double when = std::max(t, session_->world().time + 1e-9);
+    const std::string why = tools.add_pose(tool, when, pose);
+    if (!why.empty()) {
+      warn("pose of tool " + name + " rejected: " + why);
+      return;
+    }
   }
   io.last_stamp = t;
   io.has_pose = true;
+}
+
+// Interactive mode: the tool moves from where it is to its newest pose over the simulated time
+// the engine covers until the next pose is due (one arrival interval of wall time at the engine's
+// present speed), so a steady stream of poses moves it smoothly, and a slow engine sees the tool
+// where the user has it now rather than where it was when the simulation fell behind.
+void SimNode::follow_newest(int tool, const mps::Pose& pose) {
+  ToolIo& io = tools_[tool];
+  const ros::WallTime now = ros::WallTime::now();
+  if (io.has_pose) {
+    const double gap = (now - io.arrived).toSec();
+    io.arrival_interval = io.arrival_interval > 0.0 ? 0.8 * io.arrival_interval + 0.2 * gap : gap;
+  }
+  io.arrived = now;
+  const double horizon = std::max(io.arrival_interval * std::min(1.0, engine_speed_), 1e-6);
+  auto& world = session_->world();
+  const std::string why = world.tools.follow(tool, world.time, world.time + horizon, pose);
+  if (!why.empty()) warn("pose of tool " + world.tools.tool(tool).name + " rejected: " + why);
 }
 
 void SimNode::poll_tf() {
@@ -256,8 +286,12 @@ void SimNode::poll_tf() {
 
 void SimNode::on_step_timer(const ros::WallTimerEvent&) {
   if (pose_source_ == "tf") poll_tf();
-  if (mode_ == "lockstep") {
+  if (mode_ == TimeMode::Lockstep) {
     advance_lockstep();
+    return;
+  }
+  if (mode_ == TimeMode::Interactive) {
+    advance_interactive();
     return;
   }
   const ros::Time now = ros::Time::now();
@@ -279,6 +313,25 @@ void SimNode::advance_lockstep() {
   if (any) advance(target, 1000000);
 }
 
+void SimNode::advance_interactive() {
+  // Simulated time may advance by the wall time since the last tick, never more (the engine waits
+  // for the wall clock); what the engine cannot do within its budget is dropped, not owed, so it
+  // never falls behind: it runs in slow motion instead and says so in status.
+  const ros::WallTime now = ros::WallTime::now();
+  if (last_tick_.isZero() || paused_) {
+    last_tick_ = now;
+    return;
+  }
+  const double wall = std::min((now - last_tick_).toSec(), 1.0);
+  last_tick_ = now;
+  const double from = session_->world().time;
+  const double target = from + wall;
+  advance(target, max_substeps_);
+  const double covered = session_->world().time - from;
+  if (wall > 0.0) engine_speed_ = 0.8 * engine_speed_ + 0.2 * covered / wall;
+  slow_motion_ = lag_ > 1e-9;
+}
+
 void SimNode::advance(double target, int max_steps) {
   if (paused_ || !session_->failure().empty()) return;
   // Steps one at a time within a wall-clock budget, so that one call never holds the node (its
@@ -291,8 +344,8 @@ void SimNode::advance(double target, int max_steps) {
     r.steps += one.steps;
     r.rollbacks += one.rollbacks;
     r.last = one.last;
-    // Lock-step: one wrench per step, so the output does not depend on how steps were batched.
-    if (mode_ == "lockstep") publish_wrenches();
+    // One wrench per step, so the output does not depend on how steps were batched.
+    publish_wrenches();
   }
   r.reached = session_->world().time >= target - 1e-9;
   if (r.steps > 0) last_advance_ = r;  // status shows the last real step
@@ -307,7 +360,6 @@ void SimNode::advance(double target, int max_steps) {
 }
 
 void SimNode::publish_step_outputs() {
-  if (mode_ != "lockstep") publish_wrenches();
   publish_events();
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_cloud_).toSec() >= 1.0 / cloud_rate_) {
@@ -327,6 +379,21 @@ void SimNode::publish_wrenches() {
     msg.wrench = to_msg(tool.wrench);
     tools_[k].wrench_pub.publish(msg);
   }
+  broadcast_tool_frames();
+}
+
+// With poses from topics nothing else publishes the tool frames, in which the wrenches are
+// stamped: the node broadcasts them at the simulated pose (with poses from tf they are there).
+void SimNode::broadcast_tool_frames() {
+  if (!tf_broadcaster_) return;
+  const auto& world = session_->world();
+  const ros::Time stamp = origin_ + ros::Duration(world.time);
+  std::vector<geometry_msgs::TransformStamped> frames(tools_.size());
+  for (std::size_t k = 0; k < tools_.size(); ++k) {
+    const auto& tool = world.tools.tool(static_cast<int>(k));
+    frames[k] = to_transform(tool.pose, world_frame_, tool.frame, stamp);
+  }
+  tf_broadcaster_->sendTransform(frames);
 }
 
 void SimNode::publish_clouds() {
@@ -415,7 +482,8 @@ void SimNode::on_status_timer(const ros::WallTimerEvent&) {
   mps_sim::SimStatus s;
   s.header.stamp = have_origin_ ? origin_ + ros::Duration(world.time) : ros::Time::now();
   s.scene = session_->scene().name;
-  s.mode = mode_;
+  s.mode = mode_name_;
+  s.slow_motion = mode_ == TimeMode::Interactive && slow_motion_;
   s.paused = paused_;
   s.sim_time = world.time;
   s.real_time_factor = wall > 0.0 ? (world.time - sim_time_at_status_) / wall : 0.0;
@@ -455,8 +523,12 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, session_->failure());
   } else if (paused_) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "paused");
-  } else if (mode_ == "realtime" && lag_ > 0.5) {
-    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "behind real time");
+  } else if (mode_ == TimeMode::Realtime && lag_ > 0.5) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "behind real time (use mode interactive for a scene slower than the wall clock)");
+  } else if (slow_motion_ && mode_ == TimeMode::Interactive) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "slow motion: the engine is slower than "
+                                                        "the wall clock");
   } else if (!last_warning_.empty()) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_warning_);
   } else {

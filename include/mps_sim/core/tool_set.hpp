@@ -61,6 +61,9 @@ class ToolSet {
   // values, zero quaternion, stamp not after the last queued one). Quaternions are normalised.
   std::string add_pose(int tool, double time, Pose pose);
   void clear_timeline(int tool) { tools_[tool].timeline.clear(); }
+  // Replaces the tool's queued poses by one target: it moves from its pose now (at time now) to
+  // pose, reaching it at time `by` (> now). Returns why not, as add_pose.
+  std::string follow(int tool, double now, double by, const Pose& pose);
   // Sets the pose at once (reset): moves the particles there with zero velocity.
   void place(World& world, int tool, const Pose& pose);
 

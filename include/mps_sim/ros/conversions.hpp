@@ -1,6 +1,7 @@
 #pragma once
 // Conversions between ROS messages and engine types. No roscore needed: unit-tested directly.
 #include <geometry_msgs/Pose.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Wrench.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/ColorRGBA.h>
@@ -22,6 +23,9 @@ namespace mps_sim {
 std::string to_pose(const geometry_msgs::Pose& msg, mps::Pose& out);
 geometry_msgs::Pose to_msg(const mps::Pose& pose);
 geometry_msgs::Wrench to_msg(const mps::Wrench& wrench);
+// The transform from parent to child that places child's frame at pose (given in parent).
+geometry_msgs::TransformStamped to_transform(const mps::Pose& pose, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp);
 
 // Which particles a cloud holds: fluid (blood), fixed walls, tools, elastic solids (vessel).
 enum class CloudKind { Fluid, Solid, Tools, Elastic };

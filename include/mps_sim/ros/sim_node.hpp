@@ -3,6 +3,18 @@
 // surfaces (visualization_msgs/Marker on surface/<material>, built only for subscribers), wrenches,
 // bleeding events, status and diagnostics out; services ~reset, ~pause and ~cut (the vessel wall,
 // applied before the next step). One class for the node and the nodelet.
+//
+// Three ways to keep time (~mode):
+//  - realtime: simulated time follows ROS time, `delay` behind it, and the tools follow their
+//    poses interpolated at the simulated time. For scenes the engine runs at least as fast as the
+//    wall clock; a slower scene falls further and further behind (status.lag grows).
+//  - interactive: as interactive simulators do (SOFA, iMSTK), simulated time advances by at most
+//    the wall time that passed, and each tool follows its newest pose. When the engine is slower
+//    than the wall clock, simulated time runs slower (status.slow_motion, real_time_factor < 1)
+//    instead of falling behind: the tool's effect shows one step after its pose arrives.
+//  - lockstep: steps to each pose stamp, however long it takes (deterministic: tests, offline).
+// With poses from topics the node broadcasts each tool's frame to tf (the wrenches are stamped in
+// those frames), at the simulated pose.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
@@ -10,6 +22,7 @@
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <memory>
@@ -29,11 +42,14 @@ class SimNode {
   SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
+  enum class TimeMode { Realtime, Interactive, Lockstep };
   struct ToolIo {
     ros::Subscriber pose_sub;
     ros::Publisher wrench_pub;
     double last_stamp = -1e300;  // sim time of the newest accepted pose
     bool has_pose = false;
+    ros::WallTime arrived;          // interactive: when the newest pose arrived
+    double arrival_interval = 0.0;  // interactive: smoothed wall time between poses (s)
   };
   struct SurfaceIo {
     std::string material;
@@ -47,13 +63,16 @@ class SimNode {
   void start_surfaces();
   void on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg);
   void accept_pose(int tool, const ros::Time& stamp, const geometry_msgs::Pose& pose);
+  void follow_newest(int tool, const mps::Pose& pose);
   void on_step_timer(const ros::WallTimerEvent& event);
   void on_status_timer(const ros::WallTimerEvent& event);
   void poll_tf();
   void advance_lockstep();
+  void advance_interactive();
   void advance(double target, int max_steps);
   void publish_step_outputs();
   void publish_wrenches();
+  void broadcast_tool_frames();
   void publish_clouds();
   void publish_surfaces();
   void publish_events();
@@ -66,7 +85,8 @@ class SimNode {
 
   ros::NodeHandle nh_, pnh_;
   // parameters
-  std::string scene_file_, mode_, pose_source_, world_frame_, robot_description_param_;
+  std::string scene_file_, mode_name_, pose_source_, world_frame_, robot_description_param_;
+  TimeMode mode_ = TimeMode::Realtime;
   std::vector<std::string> overrides_;
   std::vector<std::string> surface_materials_;  // ~surface_materials (empty: the scene's)
   double rate_ = 100.0, cloud_rate_ = 20.0, status_rate_ = 10.0;
@@ -87,6 +107,7 @@ class SimNode {
   ros::WallTimer status_timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;  // tool frames (poses from topics)
   diagnostic_updater::Updater diagnostics_;
 
   // time keeping: sim time = (stamp - origin) in seconds
@@ -99,7 +120,10 @@ class SimNode {
   double sim_time_at_status_ = 0.0;
   ros::WallTime wall_at_status_;
   ros::WallTime last_cloud_;
+  ros::WallTime last_tick_;  // interactive: the previous step-timer tick
   double lag_ = 0.0;
+  bool slow_motion_ = false;   // interactive: the last tick could not keep up with the wall clock
+  double engine_speed_ = 1.0;  // interactive: smoothed simulated s per wall s of the ticks
   unsigned total_rollbacks_ = 0;
   std::size_t events_published_ = 0;
   std::uint64_t bleeding_sequence_ = 0;
