@@ -47,13 +47,18 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
   // Surfaces only when asked for: otherwise nothing is built, allocated or timed.
   const bool surfaces =
       files && options_.write_frames && (options_.surface || scene_.output.surface.enabled);
-  std::unique_ptr<CsvWriter> probe_csv;
+  std::unique_ptr<CsvWriter> probe_csv, step_csv;
   std::unique_ptr<PvdSeries> pvd, surface_pvd;
   std::unique_ptr<ParticleSurface> surface;
   std::vector<MaterialSurface> meshes;
   if (files) {
     fs::create_directories(fs::path(options_.out_dir) / "frames");
     probe_csv = std::make_unique<CsvWriter>(options_.out_dir + "/probes.csv", columns_);
+    step_csv = std::make_unique<CsvWriter>(
+        options_.out_dir + "/steps.csv",
+        std::vector<std::string>{"time", "dt", "dt_bound", "max_speed", "courant", "rollbacks",
+                                 "solver_iterations", "solver_residual", "max_density_error",
+                                 "solid_substeps"});
     if (frames) pvd = std::make_unique<PvdSeries>(options_.out_dir + "/" + scene_.name + ".pvd");
   }
   if (surfaces) {
@@ -106,6 +111,7 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
       s.particles_released += last.particles_released;
       s.max_solver_iterations = std::max(s.max_solver_iterations, last.solver_iterations);
       s.max_density_error = std::max(s.max_density_error, last.max_density_error);
+      if (step_csv) write_step(*step_csv, last);
       if (s.steps % scene_.output.probe_every == 0) {
         const auto t0 = Clock::now();
         sample(last);
@@ -144,6 +150,21 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
     write_summary(s);
   }
   return s;
+}
+
+// One row per step (steps.csv): the step's size and what bound it, the fastest particle and its
+// Courant number, the pressure solve and the density error.
+void SimulationRun::write_step(CsvWriter& csv, const StepReport& r) const {
+  const auto g = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return std::string(text);
+  };
+  const double l0 = scene_.world->spacing;
+  csv.row_text({g(scene_.world->time), g(r.dt), r.dt_bound, g(r.max_speed),
+                g(r.max_speed * r.dt / l0), std::to_string(r.rollbacks),
+                std::to_string(r.solver_iterations), g(r.solver_residual),
+                g(r.max_density_error), std::to_string(r.solid_substeps)});
 }
 
 void SimulationRun::write_summary(const RunSummary& s) const {

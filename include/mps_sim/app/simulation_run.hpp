@@ -1,11 +1,12 @@
 #pragma once
 // Runs a loaded scene for a duration: steps, samples probes, writes the frames (VTU + PVD), the
-// probe CSV, the events CSV and a summary. Used by mps_run, the benchmark and the accuracy tool.
+// probe CSV, a CSV of every step (steps.csv), the events CSV and a summary. Used by mps_run, the benchmark and the accuracy tool.
 #include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "mps_sim/io/csv_writer.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps {
@@ -53,6 +54,7 @@ class SimulationRun {
  private:
   void sample(const StepReport& last);
   void write_summary(const RunSummary& s) const;
+  void write_step(CsvWriter& csv, const StepReport& report) const;
 
   Scene& scene_;
   RunOptions options_;
