@@ -84,8 +84,10 @@ mps_layer(mps_effects
   src/effects/elasticity.cpp
   src/effects/gravity.cpp
   src/effects/inflow_outflow.cpp
+  src/effects/no_penetration.cpp
   src/effects/surface_tension.cpp
   src/effects/thread_break.cpp
+  src/effects/vessel_lining.cpp
   src/effects/viscoelastic/constitutive_model.cpp
   src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp

@@ -1,11 +1,6 @@
 #include "mps_sim/effects/bleeding.hpp"
 
-#include <Eigen/Dense>
 #include <cmath>
-
-#include "mps_sim/effects/elasticity.hpp"
-#include "mps_sim/mps/kernel.hpp"
-#include "mps_sim/mps/neighbor_search.hpp"
 
 namespace mps {
 
@@ -14,37 +9,21 @@ const Bleeding* Bleeding::of(const Pipeline& pipeline) {
 }
 
 Bleeding::Bleeding(World& world, Settings settings)
-    : settings_(settings), particle_volume_(std::pow(world.spacing, world.dimension())) {
+    : settings_(settings),
+      particle_volume_(std::pow(world.spacing, world.dimension())),
+      lining_(world, settings.blood, settings.wall, settings.closed_by) {
   world.particles.add_scalar_field(kLeaked, 0.0);
   world.particles.add_scalar_field(kWinding, 1.0);
-  world.particles.add_vector_field(kWallNormal);
-  reference_normals(world);
+  calibrate(world);
 }
 
-// The lining and its reference normals N (see the header), on the initial configuration; then
-// w0, the mean raw winding number of the blood, which calibrates w to 1 in the intact lumen.
-void Bleeding::reference_normals(World& world) {
-  auto& p = world.particles;
+// w0, the mean raw winding number of the blood in the initial configuration, which calibrates w
+// to 1 in the intact lumen.
+void Bleeding::calibrate(World& world) {
+  const auto& p = world.particles;
   const auto& X = p.vector_field(kInitialPosition);
-  auto& normal = p.vector_field(kWallNormal);
+  const auto& normal = p.vector_field(VesselLining::kNormal);
   const auto n = static_cast<Index>(p.size());
-  const double re = world.re_number_density();
-  std::vector<char> encloses(world.materials.size(), 0);
-  encloses[settings_.wall] = 1;
-  for (const Index m : settings_.closed_by) encloses[m] = 1;
-  NeighborSearch nb;
-  nb.build(X, world.domain, re);
-  for (Index i = 0; i < n; ++i) {
-    normal[i] = Vec3::Zero();
-    if (!encloses[p.material[i]] || p.kind[i] == ParticleKind::Dummy) continue;
-    for (const Index* jp = nb.begin(i); jp != nb.end(i); ++jp) {
-      if (p.material[*jp] != settings_.blood) continue;
-      const Vec3 x = world.domain.displacement(X[*jp], X[i]);  // X_i - X_b
-      const double r = x.norm();
-      if (r > 0.0) normal[i] += weight(r, re) * x / r;
-    }
-    if (normal[i].squaredNorm() > 0.0) normal[i].normalize();
-  }
   std::vector<Vec3> lining;
   std::vector<Vec3> strength;
   for (Index i = 0; i < n; ++i) {
@@ -76,58 +55,12 @@ double Bleeding::raw_winding(const std::vector<Vec3>& x, const std::vector<Vec3>
   return w / (d == 2 ? 2.0 * pi : 4.0 * pi);
 }
 
-void Bleeding::lining_now(const EffectContext& ctx) {
-  const World& w = ctx.world;
-  const auto& p = w.particles;
-  const auto& X = p.vector_field(kInitialPosition);
-  const auto& N = p.vector_field(kWallNormal);
-  const auto& nb = ctx.ops.neighbors();
-  const auto n = static_cast<Index>(p.size());
-  const double re = w.re_number_density();
-  const bool flat = w.dimension() == 2;
-  // Loose wall (more than half its bonds broken: the debris of a cut) is no longer wall.
-  const std::vector<double>* damage =
-      p.has_field(Elasticity::kDamage) ? &p.scalar_field(Elasticity::kDamage) : nullptr;
-  area_.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    if (N[i].squaredNorm() == 0.0) continue;
-    if (damage && (*damage)[i] > 0.5) continue;
-    if (p.kind[i] != ParticleKind::Solid) {  // a fixed wall closing the lumen: never deforms
-      area_[i] = N[i];
-      continue;
-    }
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), b = Eigen::Matrix3d::Zero();
-    for (const Index* jp = nb.begin(i); jp != nb.end(i); ++jp) {
-      const Index j = *jp;
-      if (j == i || p.material[j] != settings_.wall) continue;
-      const Vec3 x0 = w.domain.displacement(X[i], X[j]);
-      const double r0 = x0.norm();
-      if (!(r0 < re) || r0 == 0.0) continue;  // reference neighbours only
-      const double wt = weight(r0, re);
-      a += wt * w.domain.displacement(p.position[i], p.position[j]) * x0.transpose();
-      b += wt * x0 * x0.transpose();
-    }
-    if (flat) a(2, 2) = b(2, 2) = 1.0;
-    Vec3 s = N[i];
-    const Eigen::FullPivLU<Eigen::Matrix3d> lu_b(b);
-    if (lu_b.isInvertible()) {
-      const Eigen::Matrix3d f = a * lu_b.inverse();
-      const double j = f.determinant();
-      if (j > 0.0 && std::isfinite(j)) {
-        const Vec3 t = j * f.inverse().transpose() * N[i];  // Nanson: n da = J F^-T N dA
-        if (t.allFinite()) s = t;
-      }
-    }
-    area_[i] = s;
-  }
-}
-
 void Bleeding::end_step(const EffectContext& ctx, EventLog& events) {
   World& w = ctx.world;
   auto& p = w.particles;
   const double t = w.time + ctx.dt;  // the state after this step
-  lining_now(ctx);
+  // Loose wall (more than half its bonds broken: the debris of a cut) is no longer wall.
+  lining_.area_vectors(w, ctx.ops.neighbors(), 0.5, area_);
   auto& leaked = p.scalar_field(kLeaked);
   auto& winding = p.scalar_field(kWinding);
   const auto n = static_cast<Index>(p.size());

@@ -139,7 +139,15 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   system.solution.resize(m);
   system.rhs_capillary.resize(surface_pressure.any() ? m : 0);
   system.solution_capillary.resize(surface_pressure.any() ? m : 0);
+  // Each thread's scratch holds any column: it grows only when the system's longest column does.
+  int longest = 0;
+  for (Index k = 0; k < m; ++k) {
+    longest = std::max(longest, system.column_start[k + 1] - system.column_start[k]);
+  }
   system.scratch.resize(omp_get_max_threads());
+  for (auto& s : system.scratch) {
+    if (s.capacity() < static_cast<std::size_t>(longest)) s.reserve(2 * longest);
+  }
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index k = 0; k < m; ++k) {
     const Index i = part[k];

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mps_sim/effects/bleeding.hpp"
+#include "mps_sim/effects/no_penetration.hpp"
 #include "mps_sim/effects/bubble_watch.hpp"
 #include "mps_sim/effects/contact.hpp"
 #include "mps_sim/effects/elasticity.hpp"
@@ -239,6 +240,21 @@ std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world) {
   s.report_interval = params.positive("report_interval", s.report_interval);
   s.stop_after = params.positive("stop_after", s.stop_after);
   return std::make_unique<Bleeding>(world, s);
+}
+
+std::unique_ptr<Effect> read_no_penetration(const ParamReader& params, World& world) {
+  params.expect_keys({"type", "material", "wall", "closed_by", "gap"});
+  NoPenetration::Settings s;
+  s.blood = fluid_named_by(params, world, "material");
+  s.wall =
+      material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
+  for (const auto& m : params.names("closed_by")) {
+    s.closed_by.push_back(
+        material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
+  }
+  s.gap = params.number("gap", s.gap);
+  if (!(s.gap >= 0.0 && s.gap < 1.0)) params.fail("gap", "must be in [0, 1) (units of l0)");
+  return std::make_unique<NoPenetration>(world, s);
 }
 
 std::unique_ptr<Effect> read_bubble(const ParamReader& params, World& world) {

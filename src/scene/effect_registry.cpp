@@ -35,6 +35,7 @@ EffectRegistry EffectRegistry::builtin() {
   r.add("viscoelasticity", 30, read_viscoelasticity);
   r.add("elasticity", 40, read_elasticity);
   r.add("contact", 50, read_contact);
+  r.add("no_penetration", 60, read_no_penetration);
   r.add("thread_break", 90, read_thread_break);
   r.add("bleeding", 95, read_bleeding);
   r.add("bubble", 96, read_bubble);

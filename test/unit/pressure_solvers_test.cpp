@@ -80,12 +80,21 @@ struct AssembledSystem {
   }
 };
 
-TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndWallParticles) {
+// Rows: the fluid off the free surface, and the wall particles off it that are in a fluid
+// particle's neighbour list (within the lists' radius of fluid); the other walls hold p = 0.
+TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndTheWallParticlesFluidReaches) {
   const AssembledSystem s;
   const Particles& p = s.scene.world->particles;
-  Index rows = 0, surface = 0;
+  const double reach = s.neighbors.radius();
+  Index rows = 0, surface = 0, unreached = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool expected = p.kind[i] != ParticleKind::Dummy && !p.on_surface[i];
+    bool reached = p.kind[i] == ParticleKind::Fluid;
+    for (std::size_t j = 0; j < p.size() && !reached; ++j) {
+      reached = j != i && p.kind[j] == ParticleKind::Fluid &&
+                (p.position[i] - p.position[j]).norm() < reach;
+    }
+    unreached += p.kind[i] == ParticleKind::Wall && !reached;
+    const bool expected = p.kind[i] != ParticleKind::Dummy && !p.on_surface[i] && reached;
     const Index r = s.ppe.row_of_particle[i];
     EXPECT_EQ(r >= 0, expected) << "particle " << i;
     if (r >= 0) {
@@ -96,7 +105,8 @@ TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndWallParticles) {
   }
   EXPECT_EQ(s.ppe.A().rows(), rows);
   EXPECT_EQ(s.ppe.A().cols(), rows);
-  EXPECT_GT(surface, 0);  // the column has a free surface
+  EXPECT_GT(surface, 0);    // the column has a free surface
+  EXPECT_GT(unreached, 0);  // and walls beyond the fluid's reach (the tank's corners, its top)
 }
 
 TEST(PpeSystem, IsSymmetricWithPositiveDominantDiagonal) {

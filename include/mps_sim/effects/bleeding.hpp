@@ -5,14 +5,8 @@
 // Outside the vessel: the lumen is what the wall's lining encloses, judged by the generalised
 // winding number of the lining (Jacobson et al. 2013), which stays 1 inside a closed lining however
 // it deforms, is 0 outside, and falls smoothly from 1 to 0 through a hole in it:
-//  - the lining: the wall particles (of the elastic `wall`, and of any fixed walls `closed_by`
-//    that close the lumen, e.g. a tube's end clamps) within re of blood at the start, each with
-//    its reference outward normal N_i ~ sum_b w(|X_ib|) X_ib / |X_ib| (away from the blood);
-//  - carried with the deformation as an area vector by Nanson's formula, s_i = J_i F_i^-T N_i,
-//    F_i the wall's local deformation gradient by least squares over its reference neighbours
-//    (wall particles j with |X_ij| < re): F_i = (sum_j w x_ij X_ij^T)(sum_j w X_ij X_ij^T)^-1.
-//    Lining particles that lost more than half their bonds (`damage` > 0.5: the debris of a cut)
-//    are no longer wall and drop out, which is what opens the lining at a breach;
+//  - the lining (VesselLining: the wall and `closed_by` particles that face the blood, with their
+//    area vectors s_i carried with the deformation; loose wall drops out at a breach);
 //  - the winding number at x, w(x) = (1/w0) sum_i s_i . (x_i - x) / (S_d |x_i - x|^d)
 //    (S_2 = 2 pi, S_3 = 4 pi: the flux of a point source at x through the lining), with w0 the
 //    mean raw value over the blood at the start, so that w = 1 in the intact lumen (the lining is
@@ -39,6 +33,7 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/effects/pipeline.hpp"
+#include "mps_sim/effects/vessel_lining.hpp"
 
 namespace mps {
 
@@ -53,7 +48,6 @@ class Bleeding : public Effect {
     double stop_after = 0.02;       // s
   };
   static constexpr const char* kLeaked = "leaked";           // 1 once a blood particle leaked
-  static constexpr const char* kWallNormal = "wall_normal";  // reference outward normal N
   static constexpr const char* kWinding = "winding_number";  // w of the blood (last evaluated)
 
   Bleeding(World& world, Settings settings);
@@ -68,9 +62,7 @@ class Bleeding : public Effect {
   bool bleeding() const { return bleeding_; }
 
  private:
-  void reference_normals(World& world);
-  // The lining's current area vectors s_i (zero off the lining).
-  void lining_now(const EffectContext& ctx);
+  void calibrate(World& world);
   static double raw_winding(const std::vector<Vec3>& x, const std::vector<Vec3>& s, const Vec3& q,
                             int d);
 
@@ -81,6 +73,7 @@ class Bleeding : public Effect {
   };
   Settings settings_;
   double particle_volume_;
+  VesselLining lining_;
   std::vector<Vec3> area_;  // per particle, this step
   std::vector<Vec3> lining_x_, lining_s_;
   double w0_ = 1.0;

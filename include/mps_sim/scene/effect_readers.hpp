@@ -17,6 +17,7 @@ std::unique_ptr<Effect> read_elasticity(const ParamReader& params, World& world)
 std::unique_ptr<Effect> read_contact(const ParamReader& params, World& world);
 std::unique_ptr<Effect> read_thread_break(const ParamReader& params, World& world);
 std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world);
+std::unique_ptr<Effect> read_no_penetration(const ParamReader& params, World& world);
 std::unique_ptr<Effect> read_bubble(const ParamReader& params, World& world);
 std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world);
 std::unique_ptr<Effect> read_outflow(const ParamReader& params, World& world);
