@@ -29,6 +29,7 @@
     <arg name="rate" value="$(arg rate)"/>
     <arg name="delay" value="$(arg delay)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(find mps_sim)/config/rviz/aorta.rviz"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="overrides" value="$(arg overrides)"/>
     <arg name="cloud_rate" value="$(arg cloud_rate)"/>

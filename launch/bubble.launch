@@ -14,6 +14,7 @@
   <include file="$(find mps_sim)/launch/scene.launch">
     <arg name="scene" value="$(find mps_sim)/config/scenes/bubble_$(arg dimension)d.yaml"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(find mps_sim)/config/rviz/bubble_$(arg dimension)d.rviz"/>
     <arg if="$(arg surface_tension)" name="overrides" value="[]"/>
     <arg unless="$(arg surface_tension)" name="overrides" value="$(arg st_off)"/>
   </include>

@@ -5,6 +5,7 @@
   <include file="$(find mps_sim)/launch/scene.launch">
     <arg name="scene" value="$(find mps_sim)/config/scenes/dam_break_3d.yaml"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(find mps_sim)/config/rviz/dam_break_3d.rviz"/>
     <arg name="overrides" value="$(arg overrides)"/>
   </include>
 </launch>

@@ -8,6 +8,7 @@
   <arg name="pose_source" default="topic"/>
   <arg name="use_sim_time" default="false"/>
   <arg name="rviz" default="false"/>
+  <arg name="rviz_config" default="$(find mps_sim)/config/rviz/mps_sim.rviz"/>   <!-- the view -->
   <arg name="overrides" default="[]"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -20,5 +21,5 @@
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(find mps_sim)/config/rviz/mps_sim.rviz"/>
+        args="-d $(arg rviz_config)"/>
 </launch>

@@ -20,6 +20,7 @@
   <arg name="rate" default="1.0"/>                 <!-- rosbag play rate -->
   <arg name="delay" default="2"/>                  <!-- s before the bag plays (node start-up) -->
   <arg name="rviz" default="false"/>
+  <arg name="rviz_config" default="$(find mps_sim)/config/rviz/tool_press_2d.rviz"/>  <!-- view -->
   <arg name="use_sim_time" default="true"/>
   <arg name="overrides" default="[]"/>             <!-- e.g. "['pressure.solver=cholmod']" -->
   <arg name="cloud_rate" default="20"/>            <!-- Hz (wall clock) of clouds/* -->
@@ -43,5 +44,5 @@
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(find mps_sim)/config/rviz/mps_sim.rviz"/>
+        args="-d $(arg rviz_config)"/>
 </launch>

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package mps_sim needs (build, tests, plots). Safe to run again: it only
 # calls apt-get when something is missing. Run as root (or with sudo available).
-# Usage: scripts/setup.sh [--fuzz]   (--fuzz adds clang and libFuzzer for scripts/fuzz.sh)
+# Usage: scripts/setup.sh [--fuzz] [--viz]
+#   --fuzz adds clang and libFuzzer for scripts/fuzz.sh; --viz adds RViz, Xvfb and ImageMagick for
+#   the main job's headless screenshot (scripts/rviz_screenshot.sh).
 set -euo pipefail
 
 PACKAGES=(
@@ -21,9 +23,13 @@ PACKAGES=(
   libtf2-ros-dev libtf2-eigen-dev libdiagnostic-updater-dev libnodeletlib-dev pluginlib-dev
   librosbag-dev python3-rosbag python3-tf2-msgs librostest-dev python3-rostest rosbash
 )
-if [ "${1:-}" = "--fuzz" ]; then
-  PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)  # libFuzzer, sanitizers, OpenMP for clang
-fi
+for option in "$@"; do
+  case "$option" in
+    --fuzz) PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev) ;;  # libFuzzer, sanitizers, clang's OpenMP
+    --viz) PACKAGES+=(rviz xvfb imagemagick) ;;                   # RViz headless, screenshots
+    *) echo "setup: unknown option $option (expected --fuzz or --viz)"; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -197,3 +197,9 @@ set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
 add_test(NAME docs_tables_fresh
   COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --check)
 set_tests_properties(docs_tables_fresh PROPERTIES LABELS "unit" TIMEOUT 60)
+
+# The per-scene RViz views are written from the scene files by scripts/make_rviz_configs.py: a
+# view that no longer matches its scene (a tool renamed, a body moved) fails here.
+add_test(NAME rviz_configs_fresh
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_rviz_configs.py --check)
+set_tests_properties(rviz_configs_fresh PROPERTIES LABELS "unit" TIMEOUT 60)
