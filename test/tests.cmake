@@ -84,6 +84,7 @@ endif()
 mps_add_test(unit_particle_surface unit test/unit/particle_surface_test.cpp TIMEOUT 60)
 mps_add_test(unit_step_allocations unit test/unit/step_allocations_test.cpp TIMEOUT 120)
 mps_add_test(unit_wall_push_out unit test/unit/wall_push_out_test.cpp TIMEOUT 60)
+mps_add_test(unit_no_penetration unit test/unit/no_penetration_test.cpp TIMEOUT 60)
 
 # ---- validation: physics against independent answers -------------------------------------------
 mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_test.cpp TIMEOUT 300)
