@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps {
