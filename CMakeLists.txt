@@ -109,11 +109,15 @@ mps_layer(mps_scene
   src/scene/effect_registry.cpp
   src/scene/image_geometry.cpp
   src/scene/level_set_shape.cpp
+  src/scene/key_table.cpp
   src/scene/material_keys.cpp
   src/scene/mesh_geometry.cpp
   src/scene/param_reader.cpp
-  src/scene/probe_reader.cpp
+  src/scene/probe_registry.cpp
+  src/scene/scene_keys.cpp
   src/scene/scene_loader.cpp
+  src/scene/scene_reference.cpp
+  src/scene/settings_readers.cpp
   src/scene/shapes.cpp
   src/scene/urdf_tool.cpp
   PUBLIC mps_sim mps_io yaml-cpp

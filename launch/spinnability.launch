@@ -7,7 +7,8 @@
        roslaunch mps_sim spinnability.launch                 lock-step (default: the 3D scene runs
                                                              far slower than real time)
        roslaunch mps_sim spinnability.launch mode:=realtime
-       roslaunch mps_sim spinnability.launch overrides:="['effects[1].model=larson']"
+       roslaunch mps_sim spinnability.launch overrides:="['effects[1].model=larson',
+         'effects[1].alpha=~', 'effects[1].zeta=0.01', 'effects[1].modulus=20.0']"
        roslaunch mps_sim spinnability.launch overrides:="['spacing=0.0014']"   coarse, ~5x faster
        roslaunch mps_sim spinnability.launch rviz:=true -->
 <launch>

@@ -44,6 +44,15 @@ CHAPTER = {0.018: (2.3, 14.7), 0.068: (2.3, 21.4), 0.100: (2.4, 22.8), 0.140: (2
            0.180: (2.4, 28.4)}
 
 
+# The keys of each model (a model takes only its own): the scene's Giesekus has alpha = 0.5; the
+# Larson and PTT runs replace it with theirs (G = mu0 / lambda = 20 Pa).
+MODEL_SETS = {
+    "giesekus": [],
+    "larson": ["effects[1].alpha=~", "effects[1].zeta=0.01", "effects[1].modulus=20.0"],
+    "ptt": ["effects[1].alpha=~", "effects[1].epsilon=0.01"],
+}
+
+
 def run_one(model, speed, seed, args):
     tag = f"{model}_{speed:.3f}" + (f"_seed{seed}" if args.seeds > 1 else "")
     out = os.path.join(args.out, "runs", tag)
@@ -53,7 +62,7 @@ def run_one(model, speed, seed, args):
             f"tools[0].trajectory[0].t={duration}",
             f"tools[0].trajectory[0].position=[{-x_end}, 0.0, 0.0]",
             f"tools[1].trajectory[0].t={duration}",
-            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"] + args.set
+            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"] + MODEL_SETS[model] + args.set
     if seed > 0:
         sets.append(f"bodies[0].jitter_seed={seed}")
     cmd = [MPS_RUN, SCENE, "--out", out, "--quiet", "--no-frames", "--stop-after",

@@ -54,6 +54,13 @@ add_test(NAME unit_layers_catches_upward
 set_tests_properties(unit_layers unit_layers_catches_upward PROPERTIES LABELS "unit" TIMEOUT 60)
 set_tests_properties(unit_layers_catches_upward PROPERTIES
   PASS_REGULAR_EXPRESSION "core/upward.hpp: core/ includes mps_sim/sim/")
+# docs/scene-reference.md is what `mps_run --scene-reference` prints from the key tables.
+add_test(NAME unit_scene_reference
+  COMMAND ${CMAKE_COMMAND} -DMPS_RUN=$<TARGET_FILE:mps_run>
+          -DPAGE=${PROJECT_SOURCE_DIR}/docs/scene-reference.md
+          -DOUT=${CMAKE_BINARY_DIR}/scene-reference.md
+          -P ${PROJECT_SOURCE_DIR}/test/docs/check_scene_reference.cmake)
+set_tests_properties(unit_scene_reference PROPERTIES LABELS "unit" TIMEOUT 60)
 mps_add_test(unit_neighbor_search unit test/unit/neighbor_search_test.cpp TIMEOUT 60)
 mps_add_test(unit_reference_density unit test/unit/reference_density_test.cpp TIMEOUT 60)
 mps_add_test(unit_operators unit test/unit/operators_test.cpp TIMEOUT 60)

@@ -5,8 +5,11 @@
 # 2,744 fluid particles (a 14 mm cube, l0 = 1 mm) as in the chapter; the grips have 4,440
 # particles (the chapter: 5,007). The grips separate at 0.1 m/s (each moves at 0.05 m/s, 100 mm
 # apart after 1 s); scripts/spinnability_table.py runs the chapter's speeds for each model
-# (Table 1) by overriding the keyframes. The model is Giesekus here; --set effects[1].model=larson
-# or ptt. README, "The spinnability scene", has every measurement behind the choices below.
+# (Table 1) by overriding the keyframes. The model is Giesekus here; a model takes only its own
+# keys, so Larson is --set effects[1].model=larson --set effects[1].alpha=~ --set
+# effects[1].zeta=0.01 --set effects[1].modulus=20.0 (G = mu0 / lambda), and PTT
+# --set effects[1].model=ptt --set effects[1].alpha=~ --set effects[1].epsilon=0.01.
+# README, "The spinnability scene", has every measurement behind the choices below.
 # Measured (Giesekus): at this file's l0 = 1 mm the thread necks to 1-2 particles and breaks at
 # 69.5 mm (0.695 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles, the
 # longer the thread down to l0 = 1.17 mm; from there it settles at 60-70 mm).
@@ -68,7 +71,7 @@ tools:
 effects:
   - {type: viscosity}
   - {type: viscoelasticity, model: giesekus, relaxation_time: 0.5, polymer_viscosity: 10.0,
-     alpha: 0.5, zeta: 0.01, modulus: 20.0, epsilon: 0.01, formulation: log_conformation,
+     alpha: 0.5, formulation: log_conformation,
      surface_traction: pressure, artificial_stress: 0.3}
   - {type: surface_tension, coefficient: 0.04, materials: [polymer]}
   - {type: thread_break, material: polymer, tools: [grip_left, grip_right]}

@@ -138,17 +138,17 @@ class CgSolver : public PressureSolver {
 }  // namespace
 
 std::unique_ptr<PressureSolver> make_cg_solver(const PressureSettings& s) {
-  if (s.preconditioner == "jacobi") {
-    return std::make_unique<CgSolver<JacobiPreconditioner>>("cg/jacobi", s.tolerance,
-                                                            s.max_iterations);
+  switch (s.preconditioner) {
+    case PressureSettings::Preconditioner::IncompleteCholesky:
+      return std::make_unique<CgSolver<IncompleteCholeskyPreconditioner>>(
+          "cg/incomplete_cholesky", s.tolerance, s.max_iterations);
+    case PressureSettings::Preconditioner::Amg:
+      return make_amg_cg_solver(s);
+    case PressureSettings::Preconditioner::Jacobi:
+      break;
   }
-  if (s.preconditioner == "incomplete_cholesky") {
-    return std::make_unique<CgSolver<IncompleteCholeskyPreconditioner>>(
-        "cg/incomplete_cholesky", s.tolerance, s.max_iterations);
-  }
-  if (s.preconditioner == "amg") return make_amg_cg_solver(s);
-  throw std::invalid_argument("unknown preconditioner '" + s.preconditioner +
-                              "' (expected jacobi, incomplete_cholesky or amg)");
+  return std::make_unique<CgSolver<JacobiPreconditioner>>("cg/jacobi", s.tolerance,
+                                                          s.max_iterations);
 }
 
 }  // namespace mps

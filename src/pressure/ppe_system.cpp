@@ -17,7 +17,7 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   const double a =
       2.0 * world.dimension() / (world.reference.lambda * world.reference.n0_laplacian);
   const double inv_dt2 = 1.0 / (dt * dt);
-  const bool mixed = settings.source == "mixed";
+  const bool mixed = settings.source == PressureSettings::Source::Mixed;
   // The relaxation, capped at dt / tau if a relaxation time is given (see PressureSettings).
   const double gamma = settings.relaxation_time > 0.0
                            ? std::min(settings.relaxation, dt / settings.relaxation_time)

@@ -194,7 +194,8 @@ void PressureProjection::correct(double dt) {
   }
   std::vector<Vec3>& du = du_;
   du.resize(n);
-  const bool pairwise = multiphase_ && settings_.multiphase_gradient == "pairwise";
+  const bool pairwise = multiphase_ && settings_.multiphase_gradient ==
+                                           PressureSettings::MultiphaseGradient::Pairwise;
   const std::vector<double>* pc = capillary ? &p.scalar_field(kCapillaryPressure) : nullptr;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {

@@ -44,14 +44,10 @@ void OccupancySurface::detect(World& world, const NeighborSearch& neighbors) con
 
 std::unique_ptr<SurfaceDetector> make_surface_detector(const PressureSettings& settings,
                                                        const World& world) {
-  if (settings.surface_detector == "number_density") {
-    return std::make_unique<NumberDensitySurface>(settings.surface_threshold);
-  }
-  if (settings.surface_detector == "occupancy") {
+  if (settings.surface_detector == PressureSettings::Detector::Occupancy) {
     return std::make_unique<OccupancySurface>(world, settings.surface_occupancy);
   }
-  throw std::invalid_argument("unknown surface detector '" + settings.surface_detector +
-                              "' (expected number_density or occupancy)");
+  return std::make_unique<NumberDensitySurface>(settings.surface_threshold);
 }
 
 }  // namespace mps

@@ -22,10 +22,31 @@ namespace mps {
 
 namespace {
 
+// The keys of an effect: its table, and `type`, which the registry reads.
+template <class S>
+void read_effect_keys(const KeyTable<S>& keys, const ParamReader& params, const World& world,
+                      S& s) {
+  keys.read(params, s, ReadContext{world.dimension()}, {"type"});
+}
+
+struct FlowRegion {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+};
+
+const KeyTable<FlowRegion>& flow_region_keys() {
+  static const KeyTable<FlowRegion> keys = [] {
+    KeyTable<FlowRegion> k("region", "A box.");
+    k.vector("min", &FlowRegion::min, "m", "lowest corner").required();
+    k.vector("max", &FlowRegion::max, "m", "highest corner").required();
+    return k;
+  }();
+  return keys;
+}
+
 FlowBox read_flow_box(const ParamReader& params, const World& world) {
-  const ParamReader r = params.child("region");
-  r.expect_keys({"min", "max"});
-  FlowBox b{r.vector("min", world.dimension()), r.vector("max", world.dimension())};
+  FlowRegion r;
+  flow_region_keys().read(params.child("region"), r, ReadContext{world.dimension()});
+  FlowBox b{r.min, r.max};
   for (int a = 0; a < world.dimension(); ++a) {
     if (!(b.max[a] > b.min[a])) params.fail("region", "max must exceed min on every axis");
   }
@@ -34,122 +55,181 @@ FlowBox read_flow_box(const ParamReader& params, const World& world) {
 
 }  // namespace
 
+const KeyTable<Gravity::Settings>& gravity_keys() {
+  using S = Gravity::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("gravity", "Body force K of Eq. 15 on every fluid and elastic solid particle.");
+    k.vector("g", &S::g, "m/s^2", "the acceleration").required();
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_gravity(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "g"});
   Gravity::Settings s;
-  s.g = params.vector("g", world.dimension());
+  read_effect_keys(gravity_keys(), params, world, s);
   return std::make_unique<Gravity>(s);
 }
 
+const KeyTable<Viscosity::Settings>& viscosity_keys() {
+  using S = Viscosity::Settings;
+  using NoSlip = Viscosity::NoSlip;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("viscosity",
+                  "Newtonian viscosity nu lap(u) of Eq. 15 (explicit, Eq. 21); nu is each "
+                  "material's `viscosity`.");
+    k.choice("no_slip", &S::no_slip,
+             {{"mirror", NoSlip::Mirror}, {"wall_velocity", NoSlip::WallVelocity}},
+             "wall neighbours: mirrored velocity (no-slip on the wall surface) or the wall's own");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_viscosity(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "no_slip"});
-  (void)world;
-  const std::string no_slip = params.text("no_slip", "mirror");
-  if (no_slip != "mirror" && no_slip != "wall_velocity") {
-    params.fail("no_slip", "expected mirror or wall_velocity (got '" + no_slip + "')");
-  }
   Viscosity::Settings s;
-  s.no_slip = no_slip == "mirror" ? Viscosity::NoSlip::Mirror : Viscosity::NoSlip::WallVelocity;
+  read_effect_keys(viscosity_keys(), params, world, s);
   return std::make_unique<Viscosity>(s);
 }
 
+const KeyTable<SurfaceTension::Settings>& surface_tension_keys() {
+  using S = SurfaceTension::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("surface_tension",
+                  "Surface tension gamma kappa delta n (Eq. 29-31) on a smoothed colour function; "
+                  "use it with pressure.surface_detector: occupancy.");
+    k.number("coefficient", &S::coefficient, "N/m", Range::positive(), "gamma").required();
+    k.other("materials", "list of names", "every fluid", "", "the liquids");
+    k.number("radius", &S::radius, "l0", Range::at_least(2.0).because("to smooth the colour"),
+             "re_st of the smooth colour (at most the largest kernel radius)")
+        .default_is("the largest kernel radius");
+    k.number("wall_colour", &S::wall_colour, "", Range::closed(0.0, 1.0),
+             "colour of wall and tool particles (1: a wall is not a surface)");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_surface_tension(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "coefficient", "materials", "radius", "wall_colour"});
   SurfaceTension::Settings s;
-  s.coefficient = params.positive("coefficient");
-  s.radius = params.positive("radius", world.radii.largest());
+  s.radius = world.radii.largest();
+  read_effect_keys(surface_tension_keys(), params, world, s);
   if (s.radius > world.radii.largest() + 1e-12) {
     params.fail("radius", "must be <= the largest kernel radius (" +
                               std::to_string(world.radii.largest()) +
                               " l0), which the neighbour lists cover");
   }
-  if (s.radius < 2.0) params.fail("radius", "must be >= 2 (l0) to smooth the colour");
-  s.wall_colour = params.number("wall_colour", 1.0);
-  if (s.wall_colour < 0.0 || s.wall_colour > 1.0) params.fail("wall_colour", "must be in [0, 1]");
   s.liquid = listed_fluids(params, world, "materials");
   return std::make_unique<SurfaceTension>(world, std::move(s));
 }
 
+const KeyTable<ViscoelasticStress::Settings>& viscoelasticity_keys() {
+  using S = ViscoelasticStress::Settings;
+  using Model = ViscoelasticStress::Model;
+  using Traction = ViscoelasticStress::SurfaceTraction;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("viscoelasticity",
+                  "Polymer stress tau_v by a constitutive model (Eq. 32-38) on the listed fluids; "
+                  "list `viscosity` too for the solvent part.");
+    k.choice("model", &S::model,
+             {{"ucm", Model::UpperConvectedMaxwell},
+              {"giesekus", Model::Giesekus},
+              {"larson", Model::Larson},
+              {"ptt", Model::PhanThienTanner}},
+             "upper-convected Maxwell, Giesekus (Eq. 35), Larson (Eq. 36), linear PTT")
+        .required();
+    k.number("relaxation_time", &S::relaxation_time, "s", Range::positive(), "lambda").required();
+    k.number("polymer_viscosity", &S::polymer_viscosity, "Pa s", Range::positive(), "mu0")
+        .required();
+    k.number("alpha", &S::alpha, "", Range::closed(0.0, 1.0), "Giesekus mobility")
+        .required()
+        .when([](const S& s) { return s.model == Model::Giesekus; }, "model: giesekus");
+    k.number("zeta", &S::zeta, "", Range::closed(0.0, 1.0), "Larson's zeta")
+        .required()
+        .when([](const S& s) { return s.model == Model::Larson; }, "model: larson");
+    k.number("modulus", &S::modulus, "Pa", Range::positive(), "Larson's G")
+        .required()
+        .when([](const S& s) { return s.model == Model::Larson; }, "model: larson");
+    k.number("epsilon", &S::epsilon, "", Range::at_least(0.0), "PTT's epsilon")
+        .required()
+        .when([](const S& s) { return s.model == Model::PhanThienTanner; }, "model: ptt");
+    k.other("materials", "list of names", "every fluid", "",
+            "the fluids that carry polymer stress");
+    k.choice("formulation", &S::formulation,
+             {{"stress", ViscoelasticStress::Formulation::Stress},
+              {"log_conformation", ViscoelasticStress::Formulation::LogConformation}},
+             "integrate tau, or psi = log(I + tau / G) (positive definite at any Weissenberg "
+             "number)");
+    k.choice("surface_traction", &S::surface_traction,
+             {{"none", Traction::None},
+              {"symmetric", Traction::Symmetric},
+              {"pressure", Traction::Pressure}},
+             "the free surface: difference form (none), symmetric form, or p = n.tau.n held on "
+             "it");
+    k.number("artificial_stress", &S::artificial_stress, "",
+             Range::closed(0.0, 1.0).because("Monaghan's eps; 0.2-0.3 is usual"),
+             "Monaghan's repulsion against the tensile instability (0: none)");
+    k.flag("wall_surface_pressure", &S::wall_surface_pressure,
+           "walls beside the polymer's free surface take its n.tau.n (false: 0)")
+        .when([](const S& s) { return s.surface_traction == Traction::Pressure; },
+              "surface_traction: pressure");
+    k.choice("velocity_gradient", &S::velocity_gradient,
+             {{"mps", ViscoelasticStress::VelocityGradient::Mps},
+              {"renormalised", ViscoelasticStress::VelocityGradient::Renormalised}},
+             "L = grad u by the plain MPS gradient, or renormalised (exact for a linear "
+             "velocity)");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_viscoelasticity(const ParamReader& params, World& world) {
-  using V = ViscoelasticStress;
-  params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
-                      "modulus", "epsilon", "materials", "formulation", "surface_traction",
-                      "artificial_stress", "wall_surface_pressure", "velocity_gradient"});
-  V::Settings s;
-  const std::string model = params.text("model");
-  s.relaxation_time = params.positive("relaxation_time");
-  s.polymer_viscosity = params.positive("polymer_viscosity");
-  if (model == "ucm") {
-    s.model = V::Model::UpperConvectedMaxwell;
-  } else if (model == "giesekus") {
-    s.model = V::Model::Giesekus;
-    s.alpha = params.number("alpha");
-    if (!(s.alpha >= 0.0 && s.alpha <= 1.0)) params.fail("alpha", "must lie in [0, 1]");
-  } else if (model == "larson") {
-    s.model = V::Model::Larson;
-    s.zeta = params.number("zeta");
-    if (!(s.zeta >= 0.0 && s.zeta <= 1.0)) params.fail("zeta", "must lie in [0, 1]");
-    s.modulus = params.positive("modulus");
-  } else if (model == "ptt") {
-    s.model = V::Model::PhanThienTanner;
-    s.epsilon = params.number("epsilon");
-    if (!(s.epsilon >= 0.0)) params.fail("epsilon", "must be >= 0");
-  } else {
-    params.fail("model", "unknown model '" + model + "' (expected ucm, giesekus, larson or ptt)");
-  }
-  const std::string formulation = params.text("formulation", "stress");
-  if (formulation != "stress" && formulation != "log_conformation") {
-    params.fail("formulation", "expected stress or log_conformation (got '" + formulation + "')");
-  }
-  s.formulation =
-      formulation == "stress" ? V::Formulation::Stress : V::Formulation::LogConformation;
-  s.artificial_stress = params.number("artificial_stress", 0.0);
-  if (!(s.artificial_stress >= 0.0 && s.artificial_stress <= 1.0)) {
-    params.fail("artificial_stress", "must lie in [0, 1] (Monaghan's eps; 0.2-0.3 is usual)");
-  }
-  const std::string traction = params.text("surface_traction", "false");
-  if (traction != "false" && traction != "true" && traction != "pressure") {
-    params.fail("surface_traction", "expected false, true or pressure (got '" + traction + "')");
-  }
-  s.surface_traction = traction == "true"       ? V::SurfaceTraction::Symmetric
-                       : traction == "pressure" ? V::SurfaceTraction::Pressure
-                                                : V::SurfaceTraction::None;
-  s.wall_surface_pressure = params.flag("wall_surface_pressure", true);
-  if (params.has("wall_surface_pressure") && traction != "pressure") {
-    params.fail("wall_surface_pressure", "is for surface_traction: pressure");
-  }
-  const std::string gradient = params.text("velocity_gradient", "mps");
-  if (gradient != "mps" && gradient != "renormalised") {
-    params.fail("velocity_gradient", "expected mps or renormalised (got '" + gradient + "')");
-  }
-  s.velocity_gradient =
-      gradient == "renormalised" ? V::VelocityGradient::Renormalised : V::VelocityGradient::Mps;
+  ViscoelasticStress::Settings s;
+  read_effect_keys(viscoelasticity_keys(), params, world, s);
   s.materials = listed_fluids(params, world, "materials");
   return std::make_unique<ViscoelasticStress>(world, std::move(s));
 }
 
+const KeyTable<Elasticity::Settings::Cut>& cut_keys() {
+  using S = Elasticity::Settings::Cut;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("cuts", "A timed cut: the bonds passing within radius of point break at t.");
+    k.number("t", &S::time, "s", Range::at_least(0.0), "when").required();
+    k.vector("point", &S::point, "m", "where").required();
+    k.number("radius", &S::radius, "m", Range::positive(), "how far").required();
+    return k;
+  }();
+  return keys;
+}
+
+const KeyTable<Elasticity::Settings>& elasticity_keys() {
+  using S = Elasticity::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("elasticity",
+                  "Linear elastic solids (Eq. 40-42) with rupture, advanced in sub-steps.");
+    k.choice("volumetric_strain", &S::strain_from_number_density,
+             {{"deformation_gradient", false}, {"number_density", true}},
+             "trace of strain from the deformation gradient, or from the number density (Eq. 42)");
+    k.choice("gradient", &S::quadratic_gradient, {{"quadratic", true}, {"linear", false}},
+             "the deformation gradient's fit over the reference neighbours");
+    k.number("hourglass", &S::hourglass, "", Range::at_least(0.0), "hourglass-control coefficient");
+    k.number("damping", &S::damping, "m^2/s", Range::at_least(0.0), "bond viscosity");
+    k.number("courant", &S::courant, "",
+             Range::positive_at_most(1.0).because("explicit elastic waves"),
+             "sub-step in units of l0 / c_p");
+    k.names("anchors", &S::anchors, "fixed_wall materials the solids are clamped to");
+    k.number("rupture_strain", &S::rupture_strain, "",
+             Range::positive().because("a bond's stretch at which it breaks"),
+             "bond stretch at which a bond breaks (0: never)");
+    k.other("cuts", "list of mappings", "none", "", "timed cuts (keys below)");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_elasticity(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "volumetric_strain", "gradient", "hourglass", "damping", "courant",
-                      "anchors", "rupture_strain", "cuts"});
   Elasticity::Settings s;
-  const std::string trace = params.text("volumetric_strain", "deformation_gradient");
-  if (trace != "deformation_gradient" && trace != "number_density") {
-    params.fail("volumetric_strain",
-                "expected deformation_gradient or number_density (got '" + trace + "')");
-  }
-  s.strain_from_number_density = trace == "number_density";
-  const std::string gradient = params.text("gradient", "quadratic");
-  if (gradient != "quadratic" && gradient != "linear") {
-    params.fail("gradient", "expected quadratic or linear (got '" + gradient + "')");
-  }
-  s.quadratic_gradient = gradient == "quadratic";
-  s.hourglass = params.number("hourglass", s.hourglass);
-  if (s.hourglass < 0.0) params.fail("hourglass", "must be >= 0");
-  s.damping = params.number("damping", s.damping);
-  if (s.damping < 0.0) params.fail("damping", "must be >= 0 (m^2/s)");
-  s.courant = params.positive("courant", s.courant);
-  if (s.courant > 1.0) params.fail("courant", "must be <= 1 (explicit elastic waves)");
-  s.anchors = params.names("anchors");
+  read_effect_keys(elasticity_keys(), params, world, s);
   for (const auto& a : s.anchors) {
     const Index m = world.material_index(a);
     if (m < 0) params.fail("anchors", "unknown material '" + a + "'");
@@ -157,15 +237,10 @@ std::unique_ptr<Effect> read_elasticity(const ParamReader& params, World& world)
       params.fail("anchors", "anchor material '" + a + "' must be a fixed_wall");
     }
   }
-  s.rupture_strain = params.number("rupture_strain", 0.0);
-  if (params.has("rupture_strain") && !(s.rupture_strain > 0.0)) {
-    params.fail("rupture_strain", "must be > 0 (a bond's stretch at which it breaks)");
-  }
   for (const ParamReader& c : params.sequence("cuts")) {
-    c.expect_keys({"t", "point", "radius"});
-    const double t = c.number("t");
-    if (!(t >= 0.0)) c.fail("t", "must be >= 0 (s)");
-    s.cuts.push_back({t, c.vector("point", world.dimension()), c.positive("radius")});
+    Elasticity::Settings::Cut cut{};
+    cut_keys().read(c, cut, ReadContext{world.dimension()});
+    s.cuts.push_back(cut);
   }
   std::stable_sort(s.cuts.begin(), s.cuts.end(),
                    [](const Elasticity::Settings::Cut& a, const Elasticity::Settings::Cut& b) {
@@ -177,8 +252,26 @@ std::unique_ptr<Effect> read_elasticity(const ParamReader& params, World& world)
   return std::make_unique<Elasticity>(world, std::move(s));
 }
 
+const KeyTable<Contact::Settings>& contact_keys() {
+  using S = Contact::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k(
+        "contact",
+        "Penalty springs between tools and the bodies they push (Eq. 43); the reaction is "
+        "part of each tool's wrench.");
+    k.number("stiffness", &S::stiffness, "N/m (2D: Pa)", Range::positive(), "k")
+        .default_is("E l0^(d-2) of the stiffest elastic solid (required without one)");
+    k.number("distance", &S::distance, "l0", Range::positive(), "contact distance d_c");
+    k.other("bodies", "list of names", "every elastic solid", "",
+            "the fluid or elastic-solid materials the tools push");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_contact(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "stiffness", "distance", "bodies"});
+  Contact::Settings s;
+  read_effect_keys(contact_keys(), params, world, s);
   const int d = world.dimension();
   std::vector<char> pushes(world.materials.size(), 0);
   double stiffest = 0.0;
@@ -203,30 +296,61 @@ std::unique_ptr<Effect> read_contact(const ParamReader& params, World& world) {
   if (std::none_of(pushes.begin(), pushes.end(), [](char c) { return c != 0; })) {
     params.fail("bodies", "no material for the tools to push (no elastic solid, no bodies list)");
   }
-  Contact::Settings s;
-  if (params.has("stiffness") || stiffest <= 0.0) {
-    s.stiffness = params.positive("stiffness");
-  } else {
+  if (!params.has("stiffness")) {
+    if (stiffest <= 0.0) params.fail("stiffness", "missing required key");
     s.stiffness = stiffest * std::pow(world.spacing, d - 2);
   }
-  s.distance = params.positive("distance", 1.0);
   s.bodies = std::move(pushes);
   return std::make_unique<Contact>(world, s);
 }
 
+const KeyTable<ThreadBreak::Settings>& thread_break_keys() {
+  using S = ThreadBreak::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("thread_break",
+                  "Detects the break of a fluid thread held between two tools (event "
+                  "`thread_broke`, value: the stretch at break).");
+    k.other("material", "name", "required", "", "the fluid");
+    k.other("tools", "list of 2 names", "required", "", "the two tools that hold the thread");
+    k.number("reach", &S::reach, "l0", Range::positive(),
+             "a part touches a tool within this of a tool particle");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_thread_break(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "tools", "reach"});
   ThreadBreak::Settings s;
+  read_effect_keys(thread_break_keys(), params, world, s);
   s.material = fluid_named_by(params, world, "material");
   s.tools = tool_pair_named_by(params, world, "tools");
-  s.reach = params.positive("reach", 3.0);
   return std::make_unique<ThreadBreak>(world, s);
 }
 
+const KeyTable<Bleeding::Settings>& bleeding_keys() {
+  using S = Bleeding::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("bleeding",
+                  "Detects blood leaving the vessel through a breach (events bleeding_start, "
+                  "bleeding_ongoing, bleeding_stop; probe leaked_volume).");
+    k.other("material", "name", "required", "", "the blood (a fluid)");
+    k.other("wall", "name", "required", "", "the vessel wall (an elastic_solid)");
+    k.other("closed_by", "list of names", "none", "",
+            "fixed_wall materials that close the lumen (a tube's end clamps)");
+    k.number("threshold", &S::threshold, "", Range::open(0.0, 1.0),
+             "winding number below which blood is outside");
+    k.number("report_interval", &S::report_interval, "s", Range::positive(),
+             "bleeding_ongoing every this long");
+    k.number("stop_after", &S::stop_after, "s", Range::positive(),
+             "bleeding_stop after this long without a leak");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world) {
-  params.expect_keys(
-      {"type", "material", "wall", "closed_by", "threshold", "report_interval", "stop_after"});
   Bleeding::Settings s;
+  read_effect_keys(bleeding_keys(), params, world, s);
   s.blood = fluid_named_by(params, world, "material");
   s.wall =
       material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
@@ -234,30 +358,58 @@ std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world) {
     s.closed_by.push_back(
         material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
   }
-  s.threshold = params.number("threshold", s.threshold);
-  if (!(s.threshold > 0.0 && s.threshold < 1.0)) params.fail("threshold", "must be in (0, 1)");
-  s.report_interval = params.positive("report_interval", s.report_interval);
-  s.stop_after = params.positive("stop_after", s.stop_after);
   return std::make_unique<Bleeding>(world, s);
 }
 
+const KeyTable<BubbleWatch::Settings>& bubble_keys() {
+  using S = BubbleWatch::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("bubble",
+                  "Watches an air bubble in water: events screen_formed, bubble_burst, "
+                  "air_released, bubble_gone; probe bubble_air. The burst air leaves.");
+    k.other("air", "name", "required", "", "the bubble's fluid");
+    k.other("liquid", "name", "required", "", "the water");
+    k.number("gone_share", &S::gone_share, "", Range::half_open(0.0, 1.0),
+             "the bubble is gone once at most this share of its air is left");
+    k.vector("up", &S::up, "", "the vertical (not zero)").default_is("+y in 2D, +z in 3D");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_bubble(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "air", "liquid", "gone_share", "up"});
-  const Index air = fluid_named_by(params, world, "air");
-  const Index liquid = fluid_named_by(params, world, "liquid");
-  if (air == liquid) params.fail("liquid", "must differ from air");
-  const double gone_share = params.number("gone_share", 0.1);
+  BubbleWatch::Settings s;
   const int d = world.dimension();
-  Vec3 up = params.vector("up", d, d == 2 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0));
-  if (!(up.norm() > 0.0)) params.fail("up", "must not be zero");
-  if (gone_share < 0.0 || gone_share >= 1.0) params.fail("gone_share", "must be in [0, 1)");
-  BubbleWatch::Settings s{air, liquid, gone_share, up};
+  s.up = d == 2 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0);
+  read_effect_keys(bubble_keys(), params, world, s);
+  s.air = fluid_named_by(params, world, "air");
+  s.liquid = fluid_named_by(params, world, "liquid");
+  if (s.air == s.liquid) params.fail("liquid", "must differ from air");
+  if (!(s.up.norm() > 0.0)) params.fail("up", "must not be zero");
   return std::make_unique<BubbleWatch>(world, s);
 }
 
+const KeyTable<Inflow::Settings>& inflow_keys() {
+  using S = Inflow::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("inflow",
+                  "An inlet: the fluid in region is driven at u(t) = speed (1 + amplitude "
+                  "sin(2 pi t / period)) and new layers enter upstream (probe inflow_volume).");
+    k.other("material", "name", "required", "", "the fluid");
+    k.other("region", "mapping {min, max}", "required", "m", "the inlet box");
+    k.other("direction", "+x, -x, +y, -y, +z or -z", "required", "", "the flow's direction");
+    k.number("speed", &S::speed, "m/s", Range::positive(), "mean speed").required();
+    k.number("amplitude", &S::amplitude, "", Range::half_open(0.0, 1.0),
+             "pulsation, share of the speed (0: steady)");
+    k.number("period", &S::period, "s", Range::positive(), "of the pulsation");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "region", "direction", "speed", "amplitude", "period"});
   Inflow::Settings s;
+  read_effect_keys(inflow_keys(), params, world, s);
   s.material = fluid_named_by(params, world, "material");
   s.region = read_flow_box(params, world);
   const std::string dir = params.text("direction");
@@ -270,10 +422,6 @@ std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world) {
   }
   s.axis = static_cast<int>(axes.find(dir[1]));
   s.sign = dir[0] == '+' ? 1.0 : -1.0;
-  s.speed = params.positive("speed");
-  s.amplitude = params.number("amplitude", 0.0);
-  if (s.amplitude < 0.0 || s.amplitude >= 1.0) params.fail("amplitude", "must be in [0, 1)");
-  s.period = params.positive("period", 1.0);
   try {
     return std::make_unique<Inflow>(world, s);
   } catch (const std::invalid_argument& e) {
@@ -281,9 +429,22 @@ std::unique_ptr<Effect> read_inflow(const ParamReader& params, World& world) {
   }
 }
 
+const KeyTable<Outflow::Settings>& outflow_keys() {
+  using S = Outflow::Settings;
+  static const KeyTable<S> keys = [] {
+    KeyTable<S> k("outflow",
+                  "An outlet: fluid particles in region leave the simulation (probe "
+                  "outflow_volume).");
+    k.other("material", "name", "required", "", "the fluid");
+    k.other("region", "mapping {min, max}", "required", "m", "the outlet box");
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Effect> read_outflow(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "region"});
   Outflow::Settings s;
+  read_effect_keys(outflow_keys(), params, world, s);
   s.material = fluid_named_by(params, world, "material");
   s.region = read_flow_box(params, world);
   return std::make_unique<Outflow>(world, s);

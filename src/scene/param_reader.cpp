@@ -54,17 +54,21 @@ ParamReader ParamReader::also_allowing(std::string key) const {
 }
 
 void ParamReader::expect_keys(std::initializer_list<const char*> allowed) const {
+  expect_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ParamReader::expect_keys(const std::vector<std::string>& allowed) const {
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) {
       throw SceneError(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
                        (path_.empty() ? "scene" : path_) + ": keys must be words");
     }
     const auto key = kv.first.as<std::string>();
-    const bool known = key == also_allowed_ || std::any_of(allowed.begin(), allowed.end(),
-                                                           [&](const char* a) { return key == a; });
+    const bool known =
+        key == also_allowed_ || std::find(allowed.begin(), allowed.end(), key) != allowed.end();
     if (!known) {
       std::ostringstream list;
-      for (const char* a : allowed) list << (list.tellp() > 0 ? ", " : "") << a;
+      for (const auto& a : allowed) list << (list.tellp() > 0 ? ", " : "") << a;
       const int ln = kv.first.Mark().line + 1;
       const std::string dotted = path_.empty() ? key : path_ + "." + key;
       throw SceneError(

@@ -16,8 +16,10 @@
 #include "mps_sim/scene/level_set_shape.hpp"
 #include "mps_sim/scene/mesh_geometry.hpp"
 #include "mps_sim/scene/param_reader.hpp"
-#include "mps_sim/scene/probe_reader.hpp"
+#include "mps_sim/scene/probe_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
+#include "mps_sim/scene/scene_keys.hpp"
+#include "mps_sim/scene/settings_readers.hpp"
 #include "mps_sim/scene/shapes.hpp"
 #include "mps_sim/scene/urdf_tool.hpp"
 
@@ -27,7 +29,8 @@ namespace {
 
 // ---- --set overrides --------------------------------------------------------------------------
 
-// Applies "a.b[2].c=value" and returns the key in the dotted form errors use ("a.b[2].c").
+// Applies "a.b[2].c=value" and returns the key in the dotted form errors use ("a.b[2].c"). A null
+// value (~ or null) removes the key.
 std::string apply_override(YAML::Node root, const std::string& file,
                            const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -87,6 +90,8 @@ std::string apply_override(YAML::Node root, const std::string& file,
   check_container(parent, parts.back());
   if (parent.IsSequence()) {
     parent[index_in(parent, parts.back())] = value;
+  } else if (value.IsNull()) {
+    parent.remove(parts.back());  // key=~ (or null): the key is left out, as if not written
   } else {
     parent[parts.back()] = value;
   }
@@ -98,136 +103,7 @@ std::string apply_override(YAML::Node root, const std::string& file,
   return dotted;
 }
 
-// ---- settings blocks --------------------------------------------------------------------------
-
-TimeStepSettings read_time_step(const ParamReader& r) {
-  TimeStepSettings ts;
-  if (!r.has("time_step")) return ts;
-  const ParamReader p = r.child("time_step");
-  p.expect_keys({"mode", "dt", "max_dt", "courant", "min_dt"});
-  const std::string mode = p.text("mode", "fixed");
-  if (mode != "fixed" && mode != "adaptive") p.fail("mode", "expected fixed or adaptive");
-  ts.adaptive = mode == "adaptive";
-  ts.dt = ts.adaptive ? p.positive("max_dt", p.positive("dt", ts.dt)) : p.positive("dt");
-  ts.courant = p.positive("courant", ts.courant);
-  ts.min_dt = p.positive("min_dt", ts.min_dt);
-  if (ts.courant > 2.0) p.fail("courant", "must be <= 2 for the explicit part to make sense");
-  return ts;
-}
-
-PressureSettings read_pressure(const ParamReader& r) {
-  PressureSettings s;
-  if (!r.has("pressure")) return s;
-  const ParamReader p = r.child("pressure");
-  p.expect_keys({"solver", "preconditioner", "tolerance", "max_iterations", "surface_threshold",
-                 "surface_detector", "surface_occupancy", "relaxation", "compressibility",
-                 "clamp_negative", "minimum_pressure_gradient", "source", "relaxation_time",
-                 "multiphase_gradient"});
-  s.solver = p.text("solver", s.solver);
-  if (s.solver != "cg" && s.solver != "cholmod") p.fail("solver", "expected cholmod or cg");
-  s.preconditioner = p.text("preconditioner", s.preconditioner);
-  if (s.preconditioner != "jacobi" && s.preconditioner != "incomplete_cholesky" &&
-      s.preconditioner != "amg") {
-    p.fail("preconditioner", "expected jacobi, incomplete_cholesky or amg");
-  }
-  s.tolerance = p.positive("tolerance", s.tolerance);
-  s.max_iterations = p.integer("max_iterations", s.max_iterations);
-  if (s.max_iterations < 1) p.fail("max_iterations", "must be >= 1");
-  s.surface_threshold = p.positive("surface_threshold", s.surface_threshold);
-  if (s.surface_threshold >= 1.0) p.fail("surface_threshold", "must be < 1");
-  s.surface_detector = p.text("surface_detector", s.surface_detector);
-  if (s.surface_detector != "number_density" && s.surface_detector != "occupancy") {
-    p.fail("surface_detector", "expected number_density or occupancy");
-  }
-  s.surface_occupancy = p.positive("surface_occupancy", s.surface_occupancy);
-  if (s.surface_occupancy >= 1.0) p.fail("surface_occupancy", "must be < 1");
-  s.relaxation = p.positive("relaxation", s.relaxation);
-  s.relaxation_time = p.number("relaxation_time", s.relaxation_time);
-  if (s.relaxation_time < 0.0) p.fail("relaxation_time", "must be >= 0 (0: off)");
-  s.multiphase_gradient = p.text("multiphase_gradient", s.multiphase_gradient);
-  if (s.multiphase_gradient != "smoothed" && s.multiphase_gradient != "pairwise") {
-    p.fail("multiphase_gradient", "expected smoothed or pairwise");
-  }
-  s.source = p.text("source", s.source);
-  if (s.source != "density" && s.source != "mixed") p.fail("source", "expected density or mixed");
-  s.compressibility = p.number("compressibility", s.compressibility);
-  if (s.compressibility < 0.0) p.fail("compressibility", "must be >= 0");
-  s.clamp_negative = p.flag("clamp_negative", s.clamp_negative);
-  s.minimum_pressure_gradient = p.flag("minimum_pressure_gradient", s.minimum_pressure_gradient);
-  return s;
-}
-
-CollisionSettings read_collision(const ParamReader& r) {
-  CollisionSettings c;
-  if (!r.has("collision")) return c;
-  const ParamReader p = r.child("collision");
-  p.expect_keys(
-      {"enabled", "distance", "solid_distance", "light_distance", "restitution", "wall_push_out"});
-  c.enabled = p.flag("enabled", c.enabled);
-  c.distance = p.positive("distance", c.distance);
-  c.solid_distance = p.positive("solid_distance", c.solid_distance);
-  c.light_distance = p.number("light_distance", c.light_distance);
-  if (c.light_distance < 0.0) p.fail("light_distance", "must be >= 0 (0: distance)");
-  c.restitution = p.number("restitution", c.restitution);
-  if (c.restitution < 0.0 || c.restitution > 1.0) p.fail("restitution", "must be in [0, 1]");
-  c.wall_push_out = p.flag("wall_push_out", c.wall_push_out);
-  return c;
-}
-
-// shifting: {method: none | fickian, coefficient: A, max_shift: l0, free_surface: true,
-// fields: [...]} (particle_shifting.hpp). Without `fields` the shift carries the effects' own
-// state (Effect::carried_fields: the polymer stress, or its log conformation).
-ShiftingSettings read_shifting(const ParamReader& r) {
-  ShiftingSettings s;
-  if (!r.has("shifting")) return s;
-  const ParamReader p = r.child("shifting");
-  p.expect_keys({"method", "coefficient", "max_shift", "free_surface", "fields"});
-  s.method = p.text("method", s.method);
-  if (s.method != "none" && s.method != "fickian") p.fail("method", "expected none or fickian");
-  s.coefficient = p.positive("coefficient", s.coefficient);
-  if (s.coefficient > 0.5) p.fail("coefficient", "must be <= 0.5 (larger overshoots the lattice)");
-  s.max_shift = p.positive("max_shift", s.max_shift);
-  if (s.max_shift > 0.5) p.fail("max_shift", "must be <= 0.5 (in units of spacing)");
-  s.free_surface = p.flag("free_surface", s.free_surface);
-  if (p.has("fields")) s.fields = p.names("fields"), s.fields_from_effects = false;
-  return s;
-}
-
-NeighborSettings read_neighbors(const ParamReader& r) {
-  NeighborSettings s;
-  if (!r.has("neighbors")) return s;
-  const ParamReader p = r.child("neighbors");
-  p.expect_keys({"skin", "reorder_interval"});
-  s.skin = p.number("skin", s.skin);
-  if (s.skin < 0.0) p.fail("skin", "must be >= 0");
-  s.reorder_interval = p.integer("reorder_interval", s.reorder_interval);
-  return s;
-}
-
-StabilitySettings read_stability(const ParamReader& r) {
-  StabilitySettings s;
-  if (!r.has("stability")) return s;
-  const ParamReader p = r.child("stability");
-  p.expect_keys({"max_courant", "max_speed", "max_rollbacks"});
-  s.max_courant = p.positive("max_courant", s.max_courant);
-  s.max_speed = p.positive("max_speed", s.max_speed);
-  s.max_rollbacks = p.integer("max_rollbacks", s.max_rollbacks);
-  return s;
-}
-
-KernelRadii read_kernel(const ParamReader& r) {
-  KernelRadii k;
-  if (!r.has("kernel")) return k;
-  const ParamReader p = r.child("kernel");
-  p.expect_keys({"number_density_radius", "gradient_radius", "laplacian_radius"});
-  k.number_density = p.positive("number_density_radius", k.number_density);
-  k.gradient = p.positive("gradient_radius", k.gradient);
-  k.laplacian = p.positive("laplacian_radius", k.laplacian);
-  for (const char* key : {"number_density_radius", "gradient_radius", "laplacian_radius"}) {
-    if (p.has(key) && p.number(key) <= 1.0) p.fail(key, "must be > 1 (in units of spacing)");
-  }
-  return k;
-}
+// ---- materials and output --------------------------------------------------------------------
 
 // The materials meshed unless output.surface.materials says: the fluids (the blood), else the
 // elastic solids.
@@ -249,9 +125,8 @@ SurfaceSettings read_surface(const ParamReader& out, const std::vector<Material>
     s.enabled = out.flag("surface", false);
   } else if (out.has("surface")) {
     const ParamReader p = out.child("surface");
-    p.expect_keys(
-        {"enabled", "materials", "voxel_size", "radius", "smoothing", "offset", "adaptivity"});
-    s.enabled = p.flag("enabled", true);
+    s.enabled = true;
+    surface_keys().read(p, s);
     if (p.has("materials")) {
       s.materials = p.names("materials");
       if (s.materials.empty()) p.fail("materials", "list at least one material");
@@ -268,11 +143,6 @@ SurfaceSettings read_surface(const ParamReader& out, const std::vector<Material>
         }
       }
     }
-    s.voxel_size = p.number("voxel_size", s.voxel_size);
-    s.radius = p.number("radius", s.radius);
-    s.smoothing = p.integer("smoothing", s.smoothing);
-    s.offset = p.number("offset", s.offset);
-    s.adaptivity = p.number("adaptivity", s.adaptivity);
     const std::string bad = ParticleSurface::check(s);
     if (!bad.empty()) {
       const auto colon = bad.find(':');
@@ -290,11 +160,7 @@ OutputSettings read_output(const ParamReader& r, const std::vector<Material>& ma
     return o;
   }
   const ParamReader p = r.child("output");
-  p.expect_keys({"frame_interval", "vtu", "probe_every", "surface"});
-  o.frame_interval = p.positive("frame_interval", o.frame_interval);
-  o.vtu = p.flag("vtu", o.vtu);
-  o.probe_every = p.integer("probe_every", o.probe_every);
-  if (o.probe_every < 1) p.fail("probe_every", "must be >= 1");
+  output_keys().read(p, o);
   o.surface = read_surface(p, materials);
   return o;
 }
@@ -306,33 +172,7 @@ std::vector<Material> read_materials(const ParamReader& r, int dim) {
     if (!kv.first.IsScalar()) mats.fail("", "material names must be words");
     Material m;
     m.name = kv.first.as<std::string>();
-    const ParamReader p = mats.child(m.name);
-    p.expect_keys(
-        {"behaviour", "density", "viscosity", "wall_velocity", "youngs_modulus", "poisson_ratio"});
-    const std::string b = p.text("behaviour");
-    if (b == "fluid") {
-      m.behaviour = Behaviour::Fluid;
-    } else if (b == "fixed_wall") {
-      m.behaviour = Behaviour::FixedWall;
-    } else if (b == "kinematic_tool") {
-      m.behaviour = Behaviour::KinematicTool;
-    } else if (b == "elastic_solid") {
-      m.behaviour = Behaviour::ElasticSolid;
-      m.youngs_modulus = p.positive("youngs_modulus");
-      m.poisson_ratio = p.number("poisson_ratio");
-      if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) {
-        p.fail("poisson_ratio", "must lie in (-1, 0.5) (got " + std::to_string(m.poisson_ratio) +
-                                    "; 0.5 is incompressible and has no finite Lame lambda)");
-      }
-    } else {
-      p.fail("behaviour", "unknown behaviour '" + b +
-                              "' (expected fluid, elastic_solid, fixed_wall or kinematic_tool)");
-    }
-    const bool has_mass = m.behaviour == Behaviour::Fluid || m.behaviour == Behaviour::ElasticSolid;
-    m.density = has_mass ? p.positive("density") : p.positive("density", 1000.0);
-    m.viscosity = p.number("viscosity", 0.0);
-    if (m.viscosity < 0.0) p.fail("viscosity", "must be >= 0");
-    m.wall_velocity = p.vector("wall_velocity", dim, Vec3::Zero());
+    material_keys().read(mats.child(m.name), m, ReadContext{dim});
     out.push_back(m);
   }
   if (out.empty()) mats.fail("", "at least one material is needed");
@@ -377,14 +217,6 @@ std::array<bool, 6> read_open_faces(const ParamReader& p, int dim) {
 
 // ---- patient geometry: shape image (a NIfTI label volume) or mesh (STL/OBJ/PLY) -------------
 
-// The keys of the two geometry shapes (the other shapes reject them).
-constexpr const char* kImageOnlyKeys[] = {"label", "voxel_size"};
-constexpr const char* kGeometryKeys[] = {"file", "scale", "offset", "clip", "position"};
-
-bool is_geometry_shape(const std::string& shape) {
-  return shape == "image" || shape == "mesh";
-}
-
 // A file relative to the scene file's folder (as URDF tool files are).
 std::string relative_to_scene(const ParamReader& p, const std::string& file) {
   if (file.empty() || file[0] == '/') return file;
@@ -416,24 +248,21 @@ struct GeometrySource {
   }
 };
 
-GeometrySource read_geometry_source(const ParamReader& p) {
+GeometrySource geometry_source(const ParamReader& p, const ShapeKeys& k) {
   GeometrySource s;
-  s.kind = p.text("shape");
-  s.file = geometry_file(p, p.text("file"));
+  s.kind = k.shape == ShapeKind::Image ? "image" : "mesh";
+  s.file = geometry_file(p, k.file);
   if (s.file.empty()) p.fail("file", "must name a file");
-  if (s.kind == "image") {
+  if (k.shape == ShapeKind::Image) {
     if (p.has("label")) {
-      s.image.label = p.integer("label", 0);
+      s.image.label = k.label;
       if (*s.image.label == 0)
         p.fail("label", "label 0 is the background (give the shape's label)");
     }
-    s.image.scale = p.positive("scale", 0.0);
-    s.image.voxel_size = p.positive("voxel_size", 0.0);
+    s.image.scale = k.scale;
+    s.image.voxel_size = k.voxel_size;
   } else {
-    for (const char* key : kImageOnlyKeys) {
-      if (p.has(key)) p.fail(key, std::string("only for shape: image"));
-    }
-    s.mesh_scale = p.positive("scale", 1.0);
+    s.mesh_scale = k.scale > 0.0 ? k.scale : 1.0;
   }
   return s;
 }
@@ -445,13 +274,10 @@ GeometrySource read_geometry_source(const ParamReader& p) {
 struct GeometryBand {
   double exterior = 0.0, interior = 0.0;
 };
-GeometryBand geometry_band(const ParamReader& p, double l0) {
-  const double offset = p.number("offset", 0.0);
-  const int layers = std::max(1, p.integer("layers", 2));
-  const int dummy = std::max(0, p.integer("dummy_layers", 2));
-  const double thickness = p.has("thickness") ? std::abs(p.number("thickness")) : 0.0;
+// offset: the shape's; layers, dummy_layers, thickness: the body's (a tool: its layers, 2, 0).
+GeometryBand geometry_band(double offset, int layers, int dummy, double thickness, double l0) {
   const double outside = (layers + dummy + 1) * l0;
-  const double inside = std::max(thickness, layers * l0) + l0;
+  const double inside = std::max(std::abs(thickness), layers * l0) + l0;
   return {std::max(0.0, offset + outside), std::max(0.0, inside - offset)};
 }
 
@@ -472,27 +298,29 @@ class GeometryCache {
     budget_ = std::move(budget);
   }
 
-  void note(const ParamReader& p) {
-    if (!p.has("shape") || !is_geometry_shape(p.text("shape")) || !p.has("file")) return;
-    widen(bands_[read_geometry_source(p).key()], geometry_band(p, spacing_));
+  // A body or tool (p, its keys k) of a geometry shape, needed over `need`.
+  void note(const ParamReader& p, const ShapeKeys& k, const GeometryBand& need) {
+    if (!k.shape || !is_geometry_shape(*k.shape) || !p.has("file")) return;
+    widen(bands_[geometry_source(p, k).key()], need);
   }
 
-  std::unique_ptr<Shape> shape(const ParamReader& p) {
-    const GeometrySource src = read_geometry_source(p);
-    const Vec3 position = p.vector("position", 3, Vec3::Zero());
-    const double offset = p.number("offset", 0.0);
+  std::unique_ptr<Shape> shape(const ParamReader& p, const ShapeKeys& k, const GeometryBand& need) {
+    const GeometrySource src = geometry_source(p, k);
+    const Vec3 position = k.position;
+    const double offset = k.offset;
     std::optional<ClipBox> clip;
     if (p.has("clip")) {
       const ParamReader c = p.child("clip");
-      c.expect_keys({"min", "max"});
-      clip = ClipBox{c.vector("min", 3), c.vector("max", 3)};
+      BoxKeys box;
+      clip_keys().read(c, box, ReadContext{3});
+      clip = ClipBox{box.min, box.max};
       for (int a = 0; a < 3; ++a) {
         if (!(clip->max[a] > clip->min[a])) c.fail("max", "must be larger than min on every axis");
       }
     }
     const std::string key = src.key();
     GeometryBand band = bands_[key];
-    widen(band, geometry_band(p, spacing_));
+    widen(band, need);
     Entry& e = entries_[key];
     if (!e.level_set || band.exterior > level_set_exterior(*e.level_set) ||
         band.interior > level_set_interior(*e.level_set)) {
@@ -561,50 +389,53 @@ class GeometryCache {
   std::map<std::string, Entry> entries_;
 };
 
-// The shape keys shared by bodies and tools: box (min, max, open), disc/sphere (center, radius),
-// cylinder/tube (base, axis, radius, length, open_ends), image (file, label, scale, voxel_size,
-// offset, clip, position) and mesh (file, scale, offset, clip, position). tube is set for a tube.
-std::unique_ptr<Shape> read_shape(const ParamReader& p, int d, bool& tube,
-                                  GeometryCache& geometry) {
-  const std::string shape = p.text("shape");
-  if (is_geometry_shape(shape)) {
-    if (d != 3) p.fail("shape", "shape: " + shape + " needs dimension 3");
-    return geometry.shape(p);
-  }
-  for (const char* key : kGeometryKeys) {
-    if (p.has(key)) p.fail(key, std::string("only for shape: image or mesh"));
-  }
-  for (const char* key : kImageOnlyKeys) {
-    if (p.has(key)) p.fail(key, std::string("only for shape: image"));
-  }
-  if (shape == "box") {
-    const Vec3 lo = p.vector("min", d), hi = p.vector("max", d);
+// The shape that a body's or tool's shape keys k describe (p: their mapping, for errors and
+// files); tube is set for a tube. need: the band a geometry shape's level set must cover.
+std::unique_ptr<Shape> make_shape(const ParamReader& p, const ShapeKeys& k, int d, bool& tube,
+                                  GeometryCache& geometry, const GeometryBand& need) {
+  if (!k.shape) p.fail("shape", "missing required key");
+  const ShapeKind shape = *k.shape;
+  if (is_geometry_shape(shape)) return geometry.shape(p, k, need);
+  if (shape == ShapeKind::Box) {
     for (int a = 0; a < d; ++a) {
-      if (!(hi[a] > lo[a])) p.fail("max", "must be larger than min on every axis");
+      if (!(k.max[a] > k.min[a])) p.fail("max", "must be larger than min on every axis");
     }
-    return std::make_unique<BoxShape>(lo, hi, d, read_open_faces(p, d));
+    return std::make_unique<BoxShape>(k.min, k.max, d, read_open_faces(p, d));
   }
-  if (shape == "sphere" || shape == "disc") {
-    return std::make_unique<SphereShape>(p.vector("center", d), p.positive("radius"), d);
+  if (shape == ShapeKind::Sphere || shape == ShapeKind::Disc) {
+    return std::make_unique<SphereShape>(k.center, k.radius, d);
   }
-  if (shape == "cylinder" || shape == "tube") {
-    if (d != 3) p.fail("shape", "a cylinder needs dimension 3 (use box or disc in 2D)");
-    const Vec3 axis = p.vector("axis", d);
-    if (axis.norm() <= 0.0) p.fail("axis", "must be non-zero");
-    tube = shape == "tube";
-    return std::make_unique<CylinderShape>(p.vector("base", d), axis, p.positive("radius"),
-                                           p.positive("length"), p.flag("open_ends", false));
-  }
-  p.fail("shape", "unknown shape '" + shape +
-                      "' (expected box, disc, sphere, cylinder, tube, image or mesh)");
+  if (d != 3) p.fail("shape", "a cylinder needs dimension 3 (use box or disc in 2D)");
+  if (k.axis.norm() <= 0.0) p.fail("axis", "must be non-zero");
+  tube = shape == ShapeKind::Tube;
+  return std::make_unique<CylinderShape>(k.base, k.axis, k.radius, k.length, k.open_ends);
 }
 
-BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry) {
-  p.expect_keys({"name",     "material",     "shape",      "min",        "max",      "center",
-                 "radius",   "base",         "axis",       "length",     "fill",     "thickness",
-                 "layers",   "dummy_layers", "open",       "open_ends",  "velocity", "active",
-                 "file",     "label",        "scale",      "voxel_size", "offset",   "clip",
-                 "position", "jitter",       "jitter_seed"});
+// The keys of a body or tool, read before any is built (geometry files are converted once, for
+// every user). A geometry shape needs dimension 3, which its 3D position says.
+template <class K>
+K read_keys(const ParamReader& p, const KeyTable<K>& table, int d) {
+  if (p.has("shape") && d != 3) {
+    const std::string shape = p.text("shape");
+    if (shape == "image" || shape == "mesh") {
+      p.fail("shape", "shape: " + shape + " needs dimension 3");
+    }
+  }
+  K k;
+  table.read(p, k, ReadContext{d});
+  return k;
+}
+
+GeometryBand body_band(const BodyKeys& k, double l0) {
+  return geometry_band(k.shape.offset, k.layers, k.dummy_layers, k.thickness, l0);
+}
+
+GeometryBand tool_band(const ToolKeys& k, double l0) {
+  return geometry_band(k.shape.offset, k.layers, 2, 0.0, l0);
+}
+
+BodySpec read_body(const ParamReader& p, const BodyKeys& k, const World& w,
+                   GeometryCache& geometry) {
   const int d = w.dimension();
   BodySpec b;
   const std::string mat = p.text("material");
@@ -617,32 +448,25 @@ BodySpec read_body(const ParamReader& p, const World& w, GeometryCache& geometry
            "material '" + mat + "' is a kinematic_tool: list it under tools, not bodies");
   }
   bool tube = false;
-  b.shape = read_shape(p, d, tube, geometry);
-  b.hollow = tube;
-  const std::string fill = p.text("fill", b.hollow ? "hollow" : "filled");
-  if (fill == "block") {
+  b.shape = make_shape(p, k.shape, d, tube, geometry, body_band(k, w.spacing));
+  const Fill fill = k.fill.value_or(tube ? Fill::Hollow : Fill::Filled);
+  if (fill == Fill::Block) {
     // A wall body normally lines the outside of its shape; a block fills the shape itself
     // (a clamp, a support): wall particles within `layers` of its surface, dummy deeper.
     if (!b.wall) p.fail("fill", "fill: block is for fixed_wall bodies");
     b.block = true;
-  } else if (fill != "filled" && fill != "hollow") {
-    p.fail("fill", "expected filled, hollow or block (fixed walls)");
   }
-  b.hollow = fill == "hollow";
-  if (b.hollow && !b.wall) b.thickness = p.positive("thickness");
-  b.wall_layers = p.integer("layers", 2);
-  b.dummy_layers = p.integer("dummy_layers", 2);
-  if (b.wall_layers < 1) p.fail("layers", "must be >= 1");
-  if (b.dummy_layers < 0) p.fail("dummy_layers", "must be >= 0");
-  b.velocity = p.vector("velocity", d, Vec3::Zero());
-  b.jitter = p.number("jitter", 0.0);
-  if (b.jitter < 0.0 || b.jitter > 0.25)
-    p.fail("jitter", "must be in [0, 0.25] (units of spacing)");
+  b.hollow = fill == Fill::Hollow;
+  if (b.hollow && !b.wall) {
+    if (!p.has("thickness")) p.fail("thickness", "missing required key");
+    b.thickness = k.thickness;
+  }
+  b.wall_layers = k.layers;
+  b.dummy_layers = k.dummy_layers;
+  b.velocity = k.velocity;
+  b.jitter = k.jitter;
   if (b.jitter > 0.0 && b.wall) p.fail("jitter", "is for fluid and elastic bodies, not walls");
-  const int seed = p.integer("jitter_seed", 0);
-  if (seed < 0) p.fail("jitter_seed", "must be >= 0");
-  if (p.has("jitter_seed") && !(b.jitter > 0.0)) p.fail("jitter_seed", "is for a body with jitter");
-  b.jitter_seed = static_cast<std::uint64_t>(seed);
+  b.jitter_seed = static_cast<std::uint64_t>(k.jitter_seed);
   b.shape->bounds(b.lo, b.hi);
   if (b.wall) {
     const double margin = (b.wall_layers + b.dummy_layers) * w.spacing;
@@ -739,12 +563,15 @@ double available_memory_bytes() {
 
 // ---- tools ------------------------------------------------------------------------------------
 
-Pose read_pose(const ParamReader& p, int d) {
-  p.expect_keys({"t", "position", "orientation", "angle"});
+// A pose (and, for a keyframe, its time t).
+Pose read_pose(const ParamReader& p, int d, double* t = nullptr) {
+  PoseKeys k;
+  pose_keys().read(p, k, ReadContext{d});
+  if (t != nullptr) *t = k.t;
   Pose pose;
-  pose.position = p.vector("position", d, Vec3::Zero());
+  pose.position = k.position;
   if (d == 2) {
-    pose.orientation = Eigen::AngleAxisd(p.number("angle", 0.0), Vec3::UnitZ());
+    pose.orientation = Eigen::AngleAxisd(k.angle, Vec3::UnitZ());
   } else if (p.has("orientation")) {
     const YAML::Node q = p.node()["orientation"];
     if (!q.IsSequence() || q.size() != 4) p.fail("orientation", "expected [x, y, z, w]");
@@ -769,56 +596,46 @@ Pose read_pose(const ParamReader& p, int d) {
 // from `trajectory` (keyframes, interpolated) or, in the ROS node, from tf / PoseStamped.
 // The tool's shape: scene shape keys, or `urdf: {file, link}` (file relative to the scene file;
 // replaced by the robot_description text when the caller gives one).
-std::unique_ptr<Shape> read_tool_shape(const ParamReader& p, int d, const LoadOptions& options,
-                                       GeometryCache& geometry) {
+std::unique_ptr<Shape> tool_shape(const ParamReader& p, const ToolKeys& k, int d,
+                                  const LoadOptions& options, GeometryCache& geometry) {
   if (!p.has("urdf")) {
     bool tube = false;
-    return read_shape(p, d, tube, geometry);
+    return make_shape(p, k.shape, d, tube, geometry, tool_band(k, geometry.spacing()));
   }
   const ParamReader u = p.child("urdf");
-  u.expect_keys({"file", "link"});
-  const std::string link = u.text("link");
+  UrdfKeys urdf;
+  urdf_keys().read(u, urdf);
   if (!options.robot_description.empty()) {
-    return urdf_link_shape(options.robot_description, link, options.robot_description_source);
+    return urdf_link_shape(options.robot_description, urdf.link, options.robot_description_source);
   }
-  const std::string file = relative_to_scene(p, u.text("file"));
+  if (!u.has("file")) u.fail("file", "missing required key");
+  const std::string file = relative_to_scene(p, urdf.file);
   std::ifstream in(file);
   if (!in) u.fail("file", "cannot open URDF file " + file);
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return urdf_link_shape(text.str(), link, file);
+    return urdf_link_shape(text.str(), urdf.link, file);
   } catch (const SceneError& e) {
     u.fail("file", e.what());
   }
 }
 
-// A tool's keys are checked, and its shape read, before the memory estimate (tool_shape).
-std::unique_ptr<Shape> tool_shape(const ParamReader& p, int d, const LoadOptions& options,
-                                  GeometryCache& geometry) {
-  p.expect_keys({"name",   "frame",  "material",   "shape",     "min",    "max",
-                 "center", "radius", "base",       "axis",      "length", "open_ends",
-                 "layers", "pose",   "trajectory", "max_speed", "urdf",   "file",
-                 "label",  "scale",  "voxel_size", "offset",    "clip",   "position"});
-  return read_tool_shape(p, d, options, geometry);
-}
-
-void read_tool(const ParamReader& p, World& w, const Shape& shape) {
+void read_tool(const ParamReader& p, const ToolKeys& k, World& w, const Shape& shape) {
   const int d = w.dimension();
   ToolSet::Tool tool;
-  tool.name = p.text("name");
+  tool.name = k.name;
   if (w.tools.find(tool.name) >= 0) p.fail("name", "tool '" + tool.name + "' is defined twice");
-  tool.frame = p.text("frame", tool.name);
+  tool.frame = p.has("frame") ? k.frame : tool.name;
   const std::string mat = p.text("material");
   tool.material = w.material_index(mat);
   if (tool.material < 0) p.fail("material", "unknown material '" + mat + "'");
   if (w.materials[tool.material].behaviour != Behaviour::KinematicTool) {
     p.fail("material", "a tool's material must have behaviour kinematic_tool");
   }
-  tool.max_speed = p.positive("max_speed", tool.max_speed);
+  tool.max_speed = k.max_speed;
   if (p.has("pose")) tool.pose = read_pose(p.child("pose"), d);
-  const int layers = p.integer("layers", 2);
-  if (layers < 1) p.fail("layers", "must be >= 1");
+  const int layers = k.layers;
   Vec3 lo, hi;
   shape.bounds(lo, hi);
   const double l0 = w.spacing;
@@ -866,10 +683,12 @@ void read_tool(const ParamReader& p, World& w, const Shape& shape) {
   }
   double last = -1e300;
   for (const auto& kp : p.sequence("trajectory")) {
-    const double t = kp.number("t");
+    if (!kp.has("t")) kp.fail("t", "missing required key");
+    double t = 0.0;
+    const Pose pose = read_pose(kp, d, &t);
     if (t <= last) kp.fail("t", "keyframe times must increase");
     last = t;
-    const std::string why = w.tools.add_pose(index, t, read_pose(kp, d));
+    const std::string why = w.tools.add_pose(index, t, pose);
     if (!why.empty()) kp.fail("t", why);
   }
 }
@@ -910,30 +729,23 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   auto overridden = std::make_shared<std::set<std::string>>();
   for (const auto& o : options.overrides) overridden->insert(apply_override(root, file, o));
   const ParamReader r(root, file, "", overridden);
-  r.expect_keys({"name", "dimension", "spacing", "duration", "domain", "kernel", "time_step",
-                 "pressure", "collision", "shifting", "neighbors", "stability", "materials",
-                 "bodies", "effects", "probes", "output", "limits", "tools"});
+  SceneKeys top;
+  top.name = file;
+  scene_keys().read(r, top);
   Scene scene;
   scene.file = file;
-  scene.name = r.text("name", file);
+  scene.name = top.name;
   scene.world = std::make_unique<World>();
   World& w = *scene.world;
-  const int d = r.integer("dimension", 0);
-  if (d != 2 && d != 3) r.fail("dimension", "must be 2 or 3");
+  const int d = top.dimension;
   w.domain.dimension = d;
-  w.spacing = r.positive("spacing");
-  scene.duration = r.positive("duration", 1.0);
+  w.spacing = top.spacing;
+  scene.duration = top.duration;
   w.radii = read_kernel(r);
   update_reference_density(w);
   w.materials = read_materials(r, d);
 
-  StepperSettings settings;
-  settings.time_step = read_time_step(r);
-  settings.pressure = read_pressure(r);
-  settings.collision = read_collision(r);
-  settings.shifting = read_shifting(r);
-  settings.neighbors = read_neighbors(r);
-  settings.stability = read_stability(r);
+  const StepperSettings settings = read_stepper_settings(r);
   scene.output = read_output(r, w.materials);
 
   // Bodies: estimate memory up front, then fill the lattice.
@@ -944,8 +756,9 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   double limit = 0.8 * available_memory_bytes();
   if (r.has("limits")) {
     const ParamReader lp = r.child("limits");
-    lp.expect_keys({"max_memory_gb"});
-    limit = lp.positive("max_memory_gb", limit / (1ULL << 30)) * (1ULL << 30);
+    LimitsKeys limits;
+    limits_keys().read(lp, limits);
+    if (lp.has("max_memory_gb")) limit = limits.max_memory_gb * (1ULL << 30);
   }
   double estimate = 0.0;    // lattice points the bodies and tools may take
   double level_sets = 0.0;  // bytes of the geometry files' level sets
@@ -969,21 +782,27 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
     level_sets += bytes;
     check_memory(estimate + lattice_points);
   });
+  std::vector<BodyKeys> body_keys_read;
   for (const auto& br : body_readers) {
-    if (br.flag("active", true)) geometry.note(br);
+    body_keys_read.push_back(read_keys(br, body_keys(), d));
+    const BodyKeys& k = body_keys_read.back();
+    if (k.active) geometry.note(br, k.shape, body_band(k, w.spacing));
   }
+  std::vector<ToolKeys> tool_keys_read;
   for (const auto& tp : tool_readers) {
-    if (!tp.has("urdf")) geometry.note(tp);
+    tool_keys_read.push_back(read_keys(tp, tool_keys(), d));
+    const ToolKeys& k = tool_keys_read.back();
+    if (!tp.has("urdf")) geometry.note(tp, k.shape, tool_band(k, w.spacing));
   }
-  for (const auto& br : body_readers) {
+  for (std::size_t k = 0; k < body_readers.size(); ++k) {
     // active: false drops a body (a scene variant, e.g. --set bodies[1].active=false).
-    if (!br.flag("active", true)) continue;
-    bodies.push_back(read_body(br, w, geometry));
+    if (!body_keys_read[k].active) continue;
+    bodies.push_back(read_body(body_readers[k], body_keys_read[k], w, geometry));
     estimate += box_volume(bodies.back().lo, bodies.back().hi, d) / std::pow(w.spacing, d);
   }
   std::vector<std::unique_ptr<Shape>> tool_shapes;
-  for (const auto& tp : tool_readers) {  // tools fill their shape's lattice too
-    tool_shapes.push_back(tool_shape(tp, d, options, geometry));
+  for (std::size_t k = 0; k < tool_readers.size(); ++k) {  // tools fill their shape's lattice too
+    tool_shapes.push_back(tool_shape(tool_readers[k], tool_keys_read[k], d, options, geometry));
     Vec3 lo, hi;
     tool_shapes.back()->bounds(lo, hi);
     estimate += box_volume(lo, hi, d) / std::pow(w.spacing, d);
@@ -993,7 +812,7 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   w.particles.add_scalar_field(kWallDistance, 0.0);
   for (std::size_t k = 0; k < bodies.size(); ++k) fill_body(bodies[k], w, taken);
   for (std::size_t k = 0; k < tool_readers.size(); ++k) {
-    read_tool(tool_readers[k], w, *tool_shapes[k]);
+    read_tool(tool_readers[k], tool_keys_read[k], w, *tool_shapes[k]);
   }
   w.particles.add_vector_field(kInitialPosition) = w.particles.position;
   if (w.count(ParticleKind::Fluid) + w.count(ParticleKind::Solid) == 0) {
@@ -1003,9 +822,10 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   // Domain: given (needed for periodic axes) or the particles' bounding box.
   if (r.has("domain")) {
     const ParamReader dp = r.child("domain");
-    dp.expect_keys({"min", "max", "periodic"});
-    w.domain.min = dp.vector("min", d);
-    w.domain.max = dp.vector("max", d);
+    BoxKeys box;
+    domain_keys().read(dp, box, ReadContext{d});
+    w.domain.min = box.min;
+    w.domain.max = box.max;
     if (dp.has("periodic")) {
       for (const std::string& s : dp.names("periodic")) {
         if (s.size() != 1 || s[0] < 'x' || s[0] >= 'x' + d)
@@ -1019,9 +839,11 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   std::vector<std::pair<int, std::unique_ptr<Effect>>> ranked;
   // An effect with `active: false` is not built (a scene variant without it, e.g. by --set).
   for (const auto& listed : r.sequence("effects")) {
-    if (!listed.flag("active", true)) continue;
+    EffectItemKeys item;
+    effect_item_keys().read_values(listed, item);
+    if (!item.active) continue;
     const ParamReader ep = listed.also_allowing("active");
-    const std::string type = ep.text("type");
+    const std::string& type = item.type;
     if (!registry.contains(type)) {
       std::string known;
       for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
@@ -1043,7 +865,9 @@ Scene build_scene(YAML::Node root, const std::string& file, const EffectRegistry
   }
   if (!r.has("domain")) w.domain = automatic_domain(w, pipeline, settings.stability);
 
-  for (const auto& pp : r.sequence("probes")) scene.probes.push_back(make_probe(pp, w, pipeline));
+  const ProbeRegistry probes = ProbeRegistry::builtin();
+  for (const auto& pp : r.sequence("probes"))
+    scene.probes.push_back(probes.create(pp, w, pipeline));
 
   try {
     scene.stepper = std::make_unique<Stepper>(w, std::move(pipeline), settings);

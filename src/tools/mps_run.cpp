@@ -1,6 +1,7 @@
 // mps_run: runs a scene offline, with no ROS, and writes ParaView frames, probes and a summary.
 //   mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... [--no-frames] [--quiet]
 //           [--stop-after EVENT[:S]] [--surface]
+//   mps_run --scene-reference      (prints every scene key: docs/scene-reference.md)
 // --stop-after ends the run S seconds of simulated time (default 0) after the first event of type
 // EVENT (e.g. thread_broke), so that a sweep need not simulate a fixed, long duration.
 // --surface writes the display surfaces (frames/surface_NNNNN.vtp, surface.pvd) with every frame,
@@ -15,6 +16,7 @@
 
 #include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
+#include "mps_sim/scene/scene_reference.hpp"
 
 namespace {
 
@@ -25,7 +27,8 @@ void on_signal(int) {
 
 void usage() {
   std::cerr << "usage: mps_run SCENE.yaml [--duration S] [--out DIR] [--set key=value]... "
-               "[--no-frames] [--quiet] [--stop-after EVENT[:S]] [--surface]\n";
+               "[--no-frames] [--quiet] [--stop-after EVENT[:S]] [--surface]\n"
+               "       mps_run --scene-reference   (every scene key, as markdown)\n";
 }
 
 struct Args {
@@ -87,6 +90,9 @@ bool parse(int argc, char** argv, Args& a, std::string& error) {
       a.quiet = true;
     } else if (s == "--surface") {
       a.surface = true;
+    } else if (s == "--scene-reference") {
+      mps::write_scene_reference(std::cout, mps::EffectRegistry::builtin());
+      std::exit(0);
     } else if (s == "-h" || s == "--help") {
       usage();
       std::exit(0);

@@ -99,7 +99,7 @@ TEST_P(ClosedDomain, DirectAndIterativeSolveTheRegularisedSystem) {
   ASSERT_GT(ppe.b().norm(), 0.0);
 
   PressureSettings settings;
-  settings.solver = "cholmod";
+  settings.solver = PressureSettings::Solver::Cholmod;
   Eigen::VectorXd direct = Eigen::VectorXd::Zero(ppe.b().size());
   const SolveReport d = make_pressure_solver(settings)->solve(ppe.A(), ppe.b(), direct);
   ASSERT_TRUE(d.converged);  // the Cholesky factorisation exists: A is positive definite
@@ -108,7 +108,7 @@ TEST_P(ClosedDomain, DirectAndIterativeSolveTheRegularisedSystem) {
 
   // cond(A) ~ 2 max diag / (kappa / dt^2) ~ 1e4 (measured: 1.1e4 in 2D, 2.8e3 in 3D), so a 1e-12
   // residual bounds the relative error by ~1e-8 (measured ~1e-13); 1e-6 is a safe bound.
-  settings.solver = "cg";
+  settings.solver = PressureSettings::Solver::Cg;
   settings.tolerance = 1e-12;
   settings.max_iterations = 5000;
   Eigen::VectorXd iterative = Eigen::VectorXd::Zero(ppe.b().size());

@@ -82,7 +82,7 @@ struct Block {
 
 ShiftingSettings fickian(bool free_surface = true) {
   ShiftingSettings s;
-  s.method = "fickian";
+  s.method = ShiftingSettings::Method::Fickian;
   s.free_surface = free_surface;
   s.fields = {"phi"};
   return s;

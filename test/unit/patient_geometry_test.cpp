@@ -862,11 +862,11 @@ TEST(PatientGeometry, GeometryKeys) {
                         kBodyLine, "clip.open", "", "unknown key");
   // Keys of another shape.
   expect_geometry_error(dir, mesh_body("cube.obj", ", label: 1"), kBodyLine, "label", "",
-                        "only for shape: image");
+                        "is for shape: image");
   expect_geometry_error(dir,
                         "  - {name: blood, material: blood, shape: box, min: [0, 0, 0], "
                         "max: [0.01, 0.01, 0.01], offset: 0.001}\n",
-                        kBodyLine, "offset", "", "only for shape: image or mesh");
+                        kBodyLine, "offset", "", "is for shape: image or mesh");
   expect_geometry_error(dir,
                         mesh_body("cube.obj",
                                   ", scale: 0.01, clip: {min: [0, 0, 0], "

@@ -145,17 +145,20 @@ TEST(PpeSystem, SourceTermFollowsTheNumberDensity) {
 TEST(PressureSolvers, CholmodAndCgSolveTheSameSystem) {
   const AssembledSystem s;
   PressureSettings settings;
-  settings.solver = "cholmod";
+  settings.solver = PressureSettings::Solver::Cholmod;
   Eigen::VectorXd direct = Eigen::VectorXd::Zero(s.ppe.b().size());
   const SolveReport d = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), direct);
   ASSERT_TRUE(d.converged);
   EXPECT_LT(d.residual, 1e-12);  // a direct solve is exact to rounding
   ASSERT_GT(direct.norm(), 0.0);
 
-  settings.solver = "cg";
+  settings.solver = PressureSettings::Solver::Cg;
   settings.tolerance = 1e-10;
-  for (const char* preconditioner : {"incomplete_cholesky", "jacobi", "amg"}) {
-    settings.preconditioner = preconditioner;
+  using Preconditioner = PressureSettings::Preconditioner;
+  for (const auto& [preconditioner, kind] :
+       {std::pair{"incomplete_cholesky", Preconditioner::IncompleteCholesky},
+        std::pair{"jacobi", Preconditioner::Jacobi}, std::pair{"amg", Preconditioner::Amg}}) {
+    settings.preconditioner = kind;
     Eigen::VectorXd iterative = Eigen::VectorXd::Zero(s.ppe.b().size());
     const SolveReport c = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), iterative);
     EXPECT_TRUE(c.converged) << preconditioner;
@@ -173,8 +176,8 @@ TEST(PressureSolvers, CholmodAndCgGiveTheSamePressureOverSteps) {
   const std::string keep = "pressure.clamp_negative=false";
   Scene cholmod = load({"pressure.solver=cholmod", keep});
   Scene cg = load({"pressure.solver=cg", "pressure.tolerance=1.0e-10", keep});
-  ASSERT_EQ(cholmod.stepper->settings().pressure.solver, "cholmod");
-  ASSERT_EQ(cg.stepper->settings().pressure.solver, "cg");
+  ASSERT_EQ(cholmod.stepper->settings().pressure.solver, PressureSettings::Solver::Cholmod);
+  ASSERT_EQ(cg.stepper->settings().pressure.solver, PressureSettings::Solver::Cg);
   for (int step = 1; step <= 5; ++step) {
     const StepReport a = cholmod.stepper->step();
     const StepReport b = cg.stepper->step();
@@ -192,29 +195,24 @@ TEST(PressureSolvers, CholmodAndCgGiveTheSamePressureOverSteps) {
 // the column from l0 to l0 / 4 (240 -> 3,840 particles) must multiply Jacobi's iterations by at
 // least 2 (measured: 40 -> 146) and AMG's by at most 1.5 (measured: 10 -> 11).
 TEST(PressureSolvers, MultigridIterationsStayFlatAsTheColumnIsRefined) {
-  const auto iterations = [](double spacing, const char* preconditioner) {
+  using Preconditioner = PressureSettings::Preconditioner;
+  const auto iterations = [](double spacing, Preconditioner preconditioner) {
     AssembledSystem s({"spacing=" + std::to_string(spacing)});
     PressureSettings settings;
     settings.preconditioner = preconditioner;
     settings.tolerance = 1e-8;
     Eigen::VectorXd p = Eigen::VectorXd::Zero(s.ppe.b().size());
     const SolveReport r = make_pressure_solver(settings)->solve(s.ppe.A(), s.ppe.b(), p);
-    EXPECT_TRUE(r.converged) << preconditioner << " at l0 = " << spacing;
+    EXPECT_TRUE(r.converged) << static_cast<int>(preconditioner) << " at l0 = " << spacing;
     return r.iterations;
   };
-  const int jacobi_coarse = iterations(0.025, "jacobi");
-  const int jacobi_fine = iterations(0.00625, "jacobi");
-  const int amg_coarse = iterations(0.025, "amg");
-  const int amg_fine = iterations(0.00625, "amg");
+  const int jacobi_coarse = iterations(0.025, Preconditioner::Jacobi);
+  const int jacobi_fine = iterations(0.00625, Preconditioner::Jacobi);
+  const int amg_coarse = iterations(0.025, Preconditioner::Amg);
+  const int amg_fine = iterations(0.00625, Preconditioner::Amg);
   EXPECT_GE(jacobi_fine, 2 * jacobi_coarse);
   EXPECT_LE(amg_fine, 1.5 * amg_coarse);
   EXPECT_LT(amg_fine, jacobi_fine / 4);
-}
-
-TEST(PressureSolvers, UnknownSolverIsRejected) {
-  PressureSettings settings;
-  settings.solver = "gauss_seidel";
-  EXPECT_THROW(make_pressure_solver(settings), std::invalid_argument);
 }
 
 }  // namespace

@@ -132,7 +132,8 @@ TEST(SceneErrors, ViscoelasticValues) {
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: oldroyd, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0}"),
-               "bad.yaml:13: effects[0].model", "unknown model 'oldroyd'");
+               "bad.yaml:13: effects[0].model",
+               "expected ucm, giesekus, larson or ptt (got 'oldroyd')");
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, formulation: sqrt}"),
@@ -140,22 +141,50 @@ TEST(SceneErrors, ViscoelasticValues) {
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, artificial_stress: 2.0}"),
-               "bad.yaml:13: effects[0].artificial_stress", "must lie in [0, 1]");
+               "bad.yaml:13: effects[0].artificial_stress", "must be in [0, 1]");
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, surface_traction: yes_please}"),
-               "bad.yaml:13: effects[0].surface_traction", "expected false, true or pressure");
+               "bad.yaml:13: effects[0].surface_traction",
+               "expected none, symmetric or pressure (got 'yes_please')");
   expect_error(with_line(13,
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, velocity_gradient: exact}"),
                "bad.yaml:13: effects[0].velocity_gradient", "expected mps or renormalised");
 }
 
+// A key the chosen viscoelastic model does not use is refused, naming the model it is for, and
+// the chosen model's own keys are required.
+TEST(SceneErrors, ViscoelasticKeysArePerModel) {
+  const std::string effect =
+      "  - {type: viscoelasticity, relaxation_time: 0.1, polymer_viscosity: 1.0, model: ";
+  expect_error(with_line(13, effect + "larson, zeta: 0.01, modulus: 10.0, alpha: 0.5}"),
+               "bad.yaml:13: effects[0].alpha", "is for model: giesekus");
+  expect_error(with_line(13, effect + "giesekus, alpha: 0.5, zeta: 0.01}"),
+               "bad.yaml:13: effects[0].zeta", "is for model: larson");
+  expect_error(with_line(13, effect + "ucm, epsilon: 0.01}"), "bad.yaml:13: effects[0].epsilon",
+               "is for model: ptt");
+  expect_error(with_line(13, effect + "larson, zeta: 0.01}"), "bad.yaml:13: effects[0].modulus",
+               "missing required key");
+  expect_error(with_line(13, effect + "ucm, wall_surface_pressure: false}"),
+               "bad.yaml:13: effects[0].wall_surface_pressure",
+               "is for surface_traction: pressure");
+}
+
+TEST(SceneErrors, PressureAndTimeStepChoices) {
+  expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001}\npressure: {solver: lu}"),
+               "bad.yaml:5: pressure.solver", "expected cholmod or cg (got 'lu')");
+  expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001, max_dt: 0.01}"),
+               "bad.yaml:4: time_step.max_dt", "is for mode: adaptive");
+  expect_error(with_line(4, "time_step: {mode: fixed}"), "bad.yaml:4: time_step.dt",
+               "missing required key");
+}
+
 TEST(SceneErrors, ShiftingAndJitterValues) {
   expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001}\nshifting: {method: isotropic}"),
                "bad.yaml:5: shifting.method", "expected none or fickian");
   expect_error(with_line(4, "time_step: {mode: fixed, dt: 0.001}\nshifting: {coefficient: 0.9}"),
-               "bad.yaml:5: shifting.coefficient", "must be <= 0.5");
+               "bad.yaml:5: shifting.coefficient", "must be in (0, 0.5]");
   expect_error(with_line(9,
                          "  - {name: water, material: water, shape: box, min: [0.0, 0.0], "
                          "max: [0.3, 0.2], jitter: 0.5}"),

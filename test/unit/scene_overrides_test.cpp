@@ -44,7 +44,7 @@ TEST(SceneOverrides, NoneKeepsTheFile) {
   const Scene s = load({});
   EXPECT_DOUBLE_EQ(s.world->spacing, 0.025);
   EXPECT_EQ(s.world->count(ParticleKind::Fluid), 20u * 20u);  // 0.5 / 0.025 per axis
-  EXPECT_EQ(s.stepper->settings().pressure.solver, "cg");
+  EXPECT_EQ(s.stepper->settings().pressure.solver, PressureSettings::Solver::Cg);
   EXPECT_EQ(gravity_of(s).g(), Vec3(0.0, -9.81, 0.0));
 }
 
@@ -59,7 +59,7 @@ TEST(SceneOverrides, TopLevelSpacing) {
 
 TEST(SceneOverrides, NestedKey) {
   const Scene s = load({"pressure.solver=cholmod"});
-  EXPECT_EQ(s.stepper->settings().pressure.solver, "cholmod");
+  EXPECT_EQ(s.stepper->settings().pressure.solver, PressureSettings::Solver::Cholmod);
   EXPECT_DOUBLE_EQ(s.stepper->settings().pressure.tolerance, 1e-8);  // its siblings stay
 }
 
@@ -73,7 +73,7 @@ TEST(SceneOverrides, SeveralAtOnceAndMissingBlockIsCreated) {
   const Scene s = load({"spacing=0.05", "pressure.solver=cholmod", "effects[0].g=[0,-1]",
                         "collision.enabled=false", "materials.water.density=1050"});
   EXPECT_DOUBLE_EQ(s.world->spacing, 0.05);
-  EXPECT_EQ(s.stepper->settings().pressure.solver, "cholmod");
+  EXPECT_EQ(s.stepper->settings().pressure.solver, PressureSettings::Solver::Cholmod);
   EXPECT_EQ(gravity_of(s).g(), Vec3(0.0, -1.0, 0.0));
   EXPECT_FALSE(s.stepper->settings().collision.enabled);
   EXPECT_DOUBLE_EQ(s.world->materials.at(s.world->material_index("water")).density, 1050.0);
@@ -82,6 +82,12 @@ TEST(SceneOverrides, SeveralAtOnceAndMissingBlockIsCreated) {
 TEST(SceneOverrides, LaterOverrideWins) {
   const Scene s = load({"spacing=0.1", "spacing=0.05"});
   EXPECT_DOUBLE_EQ(s.world->spacing, 0.05);
+}
+
+// key=~ removes the key: the loader then takes its default (the scene's name: the file name).
+TEST(SceneOverrides, NullRemovesTheKey) {
+  EXPECT_EQ(load({}).name, "tank");
+  EXPECT_EQ(load({"name=~"}).name, "tank.yaml");
 }
 
 TEST(SceneOverrides, OverriddenValuesAreValidated) {

@@ -16,7 +16,7 @@ namespace mps::test {
 inline constexpr double kL0 = 0.001, kT = 200.0, kRho = 1000.0;
 inline constexpr double kWidth = 0.03, kHeight = 0.01;
 
-// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: true"),
+// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: symmetric"),
 // `scene_keys` more top-level lines of the scene ("pressure: {compressibility: 0.0}").
 inline Scene tensioned_polymer_block(const std::string& options,
                                      const std::string& scene_keys = "") {

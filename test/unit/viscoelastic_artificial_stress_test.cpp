@@ -21,8 +21,9 @@ using test::kRho;
 using test::kT;
 
 Scene block(double artificial_stress) {
-  return test::tensioned_polymer_block(std::string("surface_traction: true, artificial_stress: ") +
-                                       std::to_string(artificial_stress));
+  return test::tensioned_polymer_block(
+      std::string("surface_traction: symmetric, artificial_stress: ") +
+      std::to_string(artificial_stress));
 }
 
 std::size_t nearest(const World& w, const Vec3& x) {

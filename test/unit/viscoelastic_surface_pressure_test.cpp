@@ -6,7 +6,7 @@
 //    the top and bottom (n = +-y);
 //  - under a uniform isotropic stress tau = T I the prescribed surface pressure is T all round,
 //    the pressure equation carries it inside (p = T: the total stress -p I + tau is 0), and after
-//    one step of the full stepper the block is still at rest; with surface_traction: true (no
+//    one step of the full stepper the block is still at rest; with surface_traction: symmetric (no
 //    pressure to balance it) the same stress pulls the surface inward;
 //  - the same block (20 x 10 mm) under tau = T I resting on a wider wall floor: where its free
 //    surface meets the floor, the floor's particles outside the pressure equation take the
@@ -85,7 +85,7 @@ double speed_after_a_step(const std::string& traction, double* interior_pressure
 TEST(ViscoelasticSurfacePressure, IsotropicStressIsBalancedByThePressure) {
   double interior = 0.0;
   const double balanced = speed_after_a_step("pressure", &interior);
-  const double pulled = speed_after_a_step("true", nullptr);
+  const double pulled = speed_after_a_step("symmetric", nullptr);
   std::printf("max speed after a step: pressure %.3e, symmetric %.3e m/s; p inside %.2f Pa\n",
               balanced, pulled, interior);
   EXPECT_NEAR(interior, kT, 1e-3 * kT);

@@ -25,7 +25,7 @@ using test::kWidth;
 
 Scene block(bool traction) {
   return test::tensioned_polymer_block(std::string("surface_traction: ") +
-                                       (traction ? "true" : "false"));
+                                       (traction ? "symmetric" : "none"));
 }
 
 TEST(ViscoelasticSurfaceTraction, UniformStressExertsNoForceWithTheDifferenceGradient) {

@@ -29,9 +29,7 @@
 //  - bleeding_ongoing every `report_interval` s while bleeding;
 //  - bleeding_stop when no particle leaked for `stop_after` s (rate 0).
 // The rate is the volume leaked over the last report_interval, divided by it.
-// Scene keys: material (the blood, a fluid), wall (an elastic_solid), closed_by (fixed_wall
-// materials, optional), threshold (default 0.25), report_interval (s, default 0.01), stop_after
-// (s, default 0.02).
+// Scene keys: docs/scene-reference.md, `type: bleeding`.
 #include <deque>
 #include <memory>
 #include <string>

@@ -19,8 +19,7 @@
 //  - after the burst, the step at which at most `gone_share` of the bubble's initial air is left
 //    in it emits `bubble_gone` (value: the air particles left; a few can stay behind as
 //    entrained droplets of air, of 4-6 particles in the 2D scene).
-// Scene keys: air (material of the bubble), liquid (the water), gone_share (default 0.1), up
-// (default +y in 2D, +z in 3D).
+// Scene keys: docs/scene-reference.md, `type: bubble`.
 #include <memory>
 #include <vector>
 

@@ -32,8 +32,7 @@
 // gradient, so that it works with the stabilised gradient of the pressure of Fig. 2. Scenes with
 // surface tension should use the occupancy surface detector (pressure.surface_detector): an
 // interior particle marked as surface would be held at a stale Laplace pressure.
-// Scene keys: coefficient (gamma, N/m), materials (the liquids; default every fluid), radius
-// (re_st in l0, default the largest kernel radius), wall_colour (0..1).
+// Scene keys: docs/scene-reference.md, `type: surface_tension`.
 // Time step: Brackbill's capillary limit dt <= sqrt(rho_avg l0^3 / (2 pi gamma)).
 #include <memory>
 #include <vector>

@@ -10,7 +10,7 @@
 // value, the stretch length at break,
 //   stretch = |o_b - o_a| - |o_b - o_a|(t = 0),   o = the two tools' frame origins,
 // how far the grips have moved apart. It fires once.
-// Scene keys: material (the fluid), tools ([a, b]), reach (in l0, default 3).
+// Scene keys: docs/scene-reference.md, `type: thread_break`.
 #include <array>
 #include <memory>
 #include <vector>

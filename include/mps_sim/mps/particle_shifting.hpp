@@ -27,16 +27,17 @@ namespace mps {
 struct World;
 
 struct ShiftingSettings {
-  std::string method = "none";  // none | fickian
-  double coefficient = 0.1;     // A in dr = -A l0^2 grad C
-  double max_shift = 0.1;       // cap of |dr| per step, in l0
-  bool free_surface = true;     // tangential shift only on and next to the free surface
+  enum class Method { None, Fickian };
+  Method method = Method::None;
+  double coefficient = 0.1;  // A in dr = -A l0^2 grad C
+  double max_shift = 0.1;    // cap of |dr| per step, in l0
+  bool free_surface = true;  // tangential shift only on and next to the free surface
   // Scalar fields corrected by the Taylor step (those the particles have; the velocity always).
   // With fields_from_effects (no `fields` key in the scene) the Stepper sets them to the
   // effects' own state (Effect::carried_fields).
   std::vector<std::string> fields;
   bool fields_from_effects = true;
-  bool enabled() const { return method != "none"; }
+  bool enabled() const { return method != Method::None; }
 };
 
 class ParticleShifting {

@@ -29,7 +29,7 @@ class PressureSolver {
   virtual SolveReport solve(const SparseMatrixView& A, const ConstVectorView& b, VectorView p) = 0;
 };
 
-// "cholmod" or "cg"; throws std::invalid_argument naming the unknown solver.
+// The solver the settings name (CHOLMOD, or CG with its preconditioner).
 std::unique_ptr<PressureSolver> make_pressure_solver(const PressureSettings& settings);
 
 }  // namespace mps

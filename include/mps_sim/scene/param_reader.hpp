@@ -28,6 +28,7 @@ class ParamReader {
 
   // Fails on any key not in the list (a misspelt key is never silently ignored).
   void expect_keys(std::initializer_list<const char*> allowed) const;
+  void expect_keys(const std::vector<std::string>& allowed) const;
   // This reader, with `key` also allowed by expect_keys (a key its caller has read, such as an
   // effect's `active`).
   ParamReader also_allowing(std::string key) const;

@@ -21,12 +21,12 @@
 // materials (default: every fluid), formulation: stress (default: tau_v is integrated as it
 // stands) or log_conformation (log_conformation.hpp: psi = log(I + tau/G) is integrated and kept
 // in the fields psi_xx..psi_yz, so the conformation stays positive definite at any Weissenberg
-// number; tau_v is derived from it every step), surface_traction (default false, see below).
+// number; tau_v is derived from it every step), surface_traction (default none, see below).
 // Free surfaces: by default div tau_v is the MPS gradient of differences, sum_j (tau_j - tau_i)
 // e_ij, which treats the empty space beyond a free surface as if it carried tau_i (zero normal
 // gradient): a surface particle feels no pull from the stress of its neighbours, so a stretched
 // thread transmits no tension across a gap that opens between particle layers. With
-// surface_traction: true the empty space carries no stress (the traction-free surface of the
+// surface_traction: symmetric the empty space carries no stress (the traction-free surface of the
 // continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric form (each pair's forces are
 // equal and opposite), i.e. the difference form plus 2 tau_i sum_j e_ij over every particle j
 // (walls, tools and their inner particles taking tau_j = tau_i). The second sum is zero inside a
@@ -81,7 +81,7 @@ class ViscoelasticStress : public Effect {
   // (-p I + tau).n = 0 (Pa): a prescribed surface pressure (pressure/capillary_pressure.hpp).
   static constexpr const char* kPolymerSurfacePressure = "polymer_surface_pressure";
   enum class Formulation { Stress, LogConformation };
-  // The free surface: none (difference form), symmetric (surface_traction: true), or the
+  // The free surface: none (difference form), symmetric (surface_traction: symmetric), or the
   // pressure n.tau.n held on it (surface_traction: pressure).
   enum class SurfaceTraction { None, Symmetric, Pressure };
   enum class Model { UpperConvectedMaxwell, Giesekus, Larson, PhanThienTanner };
