@@ -105,20 +105,30 @@ mps_layer(mps_io
   PUBLIC mps_mps
   PRIVATE OpenVDB::openvdb)
 mps_layer(mps_scene
+  src/scene/body_reader.cpp
+  src/scene/domain_reader.cpp
   src/scene/effect_readers.cpp
   src/scene/effect_registry.cpp
+  src/scene/geometry_cache.cpp
   src/scene/image_geometry.cpp
-  src/scene/level_set_shape.cpp
   src/scene/key_table.cpp
+  src/scene/level_set_shape.cpp
   src/scene/material_keys.cpp
+  src/scene/material_reader.cpp
   src/scene/mesh_geometry.cpp
+  src/scene/output_reader.cpp
+  src/scene/overrides.cpp
   src/scene/param_reader.cpp
+  src/scene/pipeline_reader.cpp
   src/scene/probe_registry.cpp
   src/scene/scene_keys.cpp
   src/scene/scene_loader.cpp
+  src/scene/scene_particles.cpp
   src/scene/scene_reference.cpp
   src/scene/settings_readers.cpp
+  src/scene/shape_reader.cpp
   src/scene/shapes.cpp
+  src/scene/tool_reader.cpp
   src/scene/urdf_tool.cpp
   PUBLIC mps_sim mps_io yaml-cpp
   PRIVATE OpenVDB::openvdb assimp::assimp ${urdfdom_LIBRARIES} ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})
