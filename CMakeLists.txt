@@ -22,7 +22,14 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 # Geometry: patient images (NIfTI), triangle meshes (assimp) and level sets / iso-surfaces (OpenVDB).
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+# Debian ships FindOpenVDB.cmake (no config file) under the multiarch library folder.
+find_file(OPENVDB_FIND_MODULE FindOpenVDB.cmake
+  PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB lib/cmake/OpenVDB
+                lib64/cmake/OpenVDB share/OpenVDB/cmake)
+if(OPENVDB_FIND_MODULE)
+  get_filename_component(OPENVDB_MODULE_DIR ${OPENVDB_FIND_MODULE} DIRECTORY)
+  list(APPEND CMAKE_MODULE_PATH ${OPENVDB_MODULE_DIR})
+endif()
 find_package(OpenVDB REQUIRED)
 # Debian's NIFTIConfig.cmake names /usr/lib/libznz.so.3.0.0, which the package does not install.
 find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
@@ -155,7 +162,6 @@ target_link_libraries(mps_sim_nodelet mps_ros)
 add_executable(mps_run src/tools/mps_run.cpp)
 target_link_libraries(mps_run mps_app)
 
-find_package(benchmark QUIET)
 add_executable(mps_bench src/tools/mps_bench.cpp)
 target_link_libraries(mps_bench mps_app)
 
@@ -181,8 +187,21 @@ install(TARGETS mps_core mps_mps mps_pressure mps_effects mps_sim mps_io mps_sce
 install(DIRECTORY include/mps_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# The shipped trajectories: tool_press.launch finds them at $(find mps_sim)/test/data/bags.
-install(DIRECTORY test/data/bags DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data)
+# The shipped tool trajectories (bags) that the launch files play: $(find mps_sim)/data/trajectories.
+install(DIRECTORY data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The plot and conversion tools for a run's outputs (rosrun mps_sim plot_probes.py RUN_DIR) and the
+# reader module they share; the figure and data generators (scripts/figures, scripts/data) are
+# development tools, run from the source tree.
+catkin_install_python(PROGRAMS
+  scripts/bag_to_csv.py
+  scripts/plot_bleeding.py
+  scripts/plot_bubble.py
+  scripts/plot_node_run.py
+  scripts/plot_probes.py
+  scripts/plot_spinnability.py
+  scripts/plot_vessel_run.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/mps_output.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

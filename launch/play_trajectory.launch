@@ -6,7 +6,7 @@
      such a jump (> 1 s back) and says so in status.last_warning. Set /use_sim_time (true) before
      the node starts when its time should follow the bag. -->
 <launch>
-  <arg name="bag" default="$(find mps_sim)/test/data/bags/probe_press_topic.bag"/>
+  <arg name="bag" default="$(find mps_sim)/data/trajectories/probe_press_topic.bag"/>
   <arg name="rate" default="1.0"/>
   <arg name="loop" default="false"/>
   <arg name="delay" default="0"/>     <!-- s to wait after advertising, before playing -->

@@ -23,7 +23,7 @@
   <arg name="cloud_rate" default="5"/>   <!-- Hz (wall clock) -->
   <include file="$(find mps_sim)/launch/tool_press.launch">
     <arg name="scene" value="$(find mps_sim)/config/scenes/spinnability.yaml"/>
-    <arg name="bag" value="$(find mps_sim)/test/data/bags/spinnability_grips_$(arg pose_source).bag"/>
+    <arg name="bag" value="$(find mps_sim)/data/trajectories/spinnability_grips_$(arg pose_source).bag"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="pose_source" value="$(arg pose_source)"/>
     <arg name="play" value="$(arg play)"/>

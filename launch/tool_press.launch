@@ -15,7 +15,7 @@
   <arg name="mode" default="realtime"/>            <!-- realtime | lockstep -->
   <arg name="pose_source" default="topic"/>        <!-- topic | tf -->
   <!-- probe_press_topic.bag (PoseStamped on /tools/probe/pose) or probe_press_tf.bag (/tf) -->
-  <arg name="bag" default="$(find mps_sim)/test/data/bags/probe_press_$(arg pose_source).bag"/>
+  <arg name="bag" default="$(find mps_sim)/data/trajectories/probe_press_$(arg pose_source).bag"/>
   <arg name="play" default="true"/>
   <arg name="rate" default="1.0"/>                 <!-- rosbag play rate -->
   <arg name="delay" default="2"/>                  <!-- s before the bag plays (node start-up) -->

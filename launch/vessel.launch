@@ -19,7 +19,7 @@
   <arg name="cloud_rate" default="5"/>   <!-- Hz (wall clock); a 3D cloud set is about 0.6 MB -->
   <include file="$(find mps_sim)/launch/tool_press.launch">
     <arg name="scene" value="$(find mps_sim)/config/scenes/vessel.yaml"/>
-    <arg name="bag" value="$(find mps_sim)/test/data/bags/vessel_jaw_$(arg pose_source).bag"/>
+    <arg name="bag" value="$(find mps_sim)/data/trajectories/vessel_jaw_$(arg pose_source).bag"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="pose_source" value="$(arg pose_source)"/>
     <arg name="play" value="$(arg play)"/>

@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Turns a bag of mps_sim_node outputs (record.launch) into CSV files.
 
     export PATH=/usr/bin:$PATH
-    /usr/bin/python3 scripts/bag_to_csv.py OUTPUTS.bag [--out DIR]
+    scripts/bag_to_csv.py OUTPUTS.bag [--out DIR]
 
 Writes into DIR (default: the bag's folder):
   wrench.csv            time, fx, fy, fz, tx, ty, tz of the (first) tool, from tools/<tool>/wrench

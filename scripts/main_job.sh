@@ -2,8 +2,8 @@
 # The main job: install, build, and
 #  1. run mps_sim_node headless on the vessel scene (config/scenes/vessel.yaml: a blood-filled
 #     elastic vessel between a support and a jaw, the chapter's Fig. 10 at its size) in lock-step
-#     mode, the jaw driven by the shipped recorded trajectory test/data/bags/vessel_jaw_topic.bag,
-#     its outputs recorded (record.launch). Leaves in out/vessel/: outputs.bag, wrench.csv,
+#     mode, the jaw driven by the shipped recorded trajectory
+#     data/trajectories/vessel_jaw_topic.bag, its outputs recorded (record.launch). Leaves in out/vessel/: outputs.bag, wrench.csv,
 #     status.csv, events.csv, force.png (jaw and support force against time, with the jaw's
 #     height), vessel_0.35.png (during the squeeze: side view of the wall coloured by von Mises
 #     stress, cross-section with the blood's pressure), vessel_last.png and the ROS logs (logs/).
@@ -22,7 +22,7 @@ export PATH="/usr/bin:$PATH"
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 # ---- 1. the ROS node: the vessel scene in lock-step with the shipped pose bag ---------------------
 TP=out/vessel
-BAG=test/data/bags/vessel_jaw_topic.bag
+BAG=data/trajectories/vessel_jaw_topic.bag
 rm -rf "$TP"
 mkdir -p "$TP"
 set +u  # catkin's setup scripts read unset variables
@@ -33,7 +33,7 @@ set -u
 # starts background jobs with SIGINT ignored, and roslaunch and rosbag inherit that).
 set -m
 # A roscore of our own on a free port, logs with the outputs.
-PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
+PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI="http://localhost:$PORT" ROS_LOG_DIR="$PWD/$TP/logs"
 jobs_started=()
 stop_jobs() {  # SIGINT to each process group, newest first, and wait for it
@@ -54,7 +54,7 @@ wait_until() {  # wait_until SECONDS COMMAND...: polls COMMAND every 0.5 s
   done
 }
 sim_time() { timeout 5 rostopic echo -n 1 /status/sim_time 2>/dev/null | head -1; }
-sim_time_reached() { /usr/bin/python3 -c "import sys; sys.exit(0 if float('$(sim_time)' or -1) >= $1 - 1e-6 else 1)"; }
+sim_time_reached() { python3 -c "import sys; sys.exit(0 if float('$(sim_time)' or -1) >= $1 - 1e-6 else 1)"; }
 
 roscore -p "$PORT" > "$TP/roscore.log" 2>&1 &
 jobs_started+=($!)
@@ -70,7 +70,7 @@ jobs_started+=($!)
 wait_until 120 sim_time_reached 0 || { cat "$TP/node.log"; echo "main job: no status from mps_sim_node"; exit 1; }
 wait_until 30 bash -c 'rostopic info /clouds/elastic | grep -q record_outputs' \
   || { cat "$TP/record.log"; echo "main job: rosbag record did not subscribe"; exit 1; }
-END=$(/usr/bin/python3 -c "import rosbag; b = rosbag.Bag('$BAG'); print(round(b.get_end_time() - b.get_start_time(), 6))")
+END=$(python3 -c "import rosbag; b = rosbag.Bag('$BAG'); print(round(b.get_end_time() - b.get_start_time(), 6))")
 echo "main job: playing $BAG (${END} s of poses) into mps_sim_node (lock-step)"
 rosbag play -q -d 1 "$BAG"
 # The node is slower than real time: let it work off the poses it has queued.
@@ -81,13 +81,13 @@ sleep 1  # the last wrench and clouds reach the recorder
 stop_jobs
 trap - EXIT
 set +m
-/usr/bin/python3 scripts/bag_to_csv.py "$TP/outputs.bag"
-/usr/bin/python3 scripts/plot_vessel_run.py "$TP/outputs.bag" --poses "$BAG" --at 0.35
+scripts/bag_to_csv.py "$TP/outputs.bag"
+scripts/plot_vessel_run.py "$TP/outputs.bag" --poses "$BAG" --at 0.35
 echo "main job: mps_sim_node outputs in $TP/ (outputs.bag, wrench.csv, force.png, vessel_*.png)"
 
 # ---- 2. the engine alone: the 2D dam break with mps_run -----------------------------------------
 OUT=out/dam_break_2d
 ./build/devel/lib/mps_sim/mps_run config/scenes/dam_break_2d.yaml --out "$OUT" "$@"
-/usr/bin/python3 scripts/plot_probes.py "$OUT"
+scripts/plot_probes.py "$OUT"
 echo "main job: open $OUT/dam_break_2d.pvd in ParaView, or look at $OUT/probes.png"
 

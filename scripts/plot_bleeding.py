@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Pictures of a bleeding run (vessel_cut_2d, aorta, or any scene with a bleeding detector) from
 mps_run's output folder.
 
     build/devel/lib/mps_sim/mps_run config/scenes/vessel_cut_2d.yaml --out out/cut
-    /usr/bin/python3 scripts/plot_bleeding.py out/cut [--out DIR] [--wall damage|stress]
+    scripts/plot_bleeding.py out/cut [--out DIR] [--wall damage|stress]
         [--at T ...] [--view xy|xz|yz] [--slab S]
 
 Writes into DIR (default: the run's folder):

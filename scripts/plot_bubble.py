@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Pictures of a bubble run (bubble_2d / bubble_3d) from mps_run's output folder.
 
     build/devel/lib/mps_sim/mps_run config/scenes/bubble_2d.yaml --out out/bubble
-    /usr/bin/python3 scripts/plot_bubble.py out/bubble [--compare out/bubble_no_st] [--out DIR]
+    scripts/plot_bubble.py out/bubble [--compare out/bubble_no_st] [--out DIR]
 
 Writes into DIR (default: the run's folder):
   bubble_path.png       the bubble's height, rise velocity, aspect ratio and air particles in

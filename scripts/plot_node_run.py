@@ -1,13 +1,13 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Pictures of an mps_sim_node run from its recorded outputs (record.launch).
 
     export PATH=/usr/bin:$PATH
-    /usr/bin/python3 scripts/plot_node_run.py OUTPUTS.bag [--out DIR] [--poses POSES.bag]
+    scripts/plot_node_run.py OUTPUTS.bag [--out DIR] [--poses POSES.bag]
         [--at T ...] [--surface 0.15 --width 0.04 --density 1000 --g 9.81] [--plane xy]
 
 Writes into DIR (default: the bag's folder):
   force.png           the tool's force (fx, fy; N/m in 2D) against simulation time. With --poses
-                      (the bag of tool poses that drove the run, e.g. test/data/bags/
+                      (the bag of tool poses that drove the run, e.g. data/trajectories/
                       probe_press_topic.bag) a second panel shows the tool's height, and the force
                       panel the hydrostatic estimate rho g depth width of the tip below --surface.
   snapshot.png        the last clouds/fluid, clouds/solid and clouds/tools of the bag: fluid

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plots the probes of a run directory written by mps_run.
 
-    /usr/bin/python3 scripts/plot_probes.py RUN_DIR [-o RUN_DIR/probes.png] [--a 0.25] [--height 0.5]
+    scripts/plot_probes.py RUN_DIR [-o RUN_DIR/probes.png] [--a 0.25] [--height 0.5]
 
 Reads RUN_DIR/probes.csv ('time' first, one column per probe value) and RUN_DIR/summary.yaml, and
 writes probes.png with one subplot per column against time. If there is a front_x column (the dam

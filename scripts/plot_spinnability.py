@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Snapshots of a spinnability run (mps_run with VTU frames): the thread before and after break.
 
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
     build/devel/lib/mps_sim/mps_run config/scenes/spinnability.yaml --out out/spin --quiet
-    /usr/bin/python3 scripts/plot_spinnability.py out/spin [--out DIR] [--times T ...]
+    scripts/plot_spinnability.py out/spin [--out DIR] [--times T ...]
         [--slab L]
 
 Reads the run's PVD series (frames/frame_*.vtu) and RUN_DIR/events.csv and writes

@@ -1,13 +1,13 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Pictures of an mps_sim_node run of the vessel scene from its recorded outputs (record.launch).
 
     export PATH=/usr/bin:$PATH
-    /usr/bin/python3 scripts/plot_vessel_run.py OUTPUTS.bag [--out DIR] [--poses POSES.bag]
+    scripts/plot_vessel_run.py OUTPUTS.bag [--out DIR] [--poses POSES.bag]
         [--at T ...] [--section 0.0335]
 
 Writes into DIR (default: the bag's folder):
   force.png             the jaw's and the support's vertical force against simulation time and,
-                        with --poses (e.g. test/data/bags/vessel_jaw_topic.bag), the jaw's height
+                        with --poses (e.g. data/trajectories/vessel_jaw_topic.bag), the jaw's height
   vessel_<T>.png        at simulation time T (each --at T, default: the last clouds): a side view
                         of the vessel wall (clouds/elastic) coloured by von Mises stress, and the
                         cross-section at x = --section: wall by stress, blood by pressure, tools

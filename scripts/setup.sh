@@ -12,7 +12,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   libopenvdb-dev libboost-iostreams-dev   # level sets and iso-surfaces (FindOpenVDB needs iostreams)
   libassimp-dev libnifti2-dev             # triangle meshes (STL/OBJ/PLY), NIfTI images
-  python3-nibabel                         # scripts/make_synthetic_aorta.py writes NIfTI
+  python3-nibabel                         # scripts/data/make_synthetic_aorta.py writes NIfTI
   python3-matplotlib python3-numpy        # plots (run with /usr/bin/python3)
   # Debian's own ROS 1: the node, its messages, tf2, diagnostics, nodelet, bags and rostest
   ros-base-dev ros-message-generation ros-std-msgs libstd-srvs-dev python3-std-srvs

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Soak driver for mps_sim_node in lock-step mode (scripts/soak.sh starts roscore and the node).
 
-It plays the probe press of scripts/make_trajectory_bags.py (1.6 s: approach, press, hold,
+It plays the probe press of scripts/data/make_trajectory_bags.py (1.6 s: approach, press, hold,
 release, rest) in a loop for ever, with stamps that keep increasing, and keeps the node busy:
 poses are published only up to WINDOW s of simulated time ahead of the node's status.sim_time,
 so the node always has work and the driver never floods it. Every SAMPLE s (wall clock) it

@@ -22,4 +22,4 @@ build/devel/lib/mps_sim/mps_sim_node __name:=mps_sim _scene:="$PWD/config/scenes
   _mode:=lockstep _pose_source:=topic _cloud_rate:=2 > out/soak/node.log 2>&1 &
 node=$!
 sleep 3
-/usr/bin/python3 scripts/soak.py --minutes "$minutes" --out out/soak --node-pid "$node"
+scripts/soak.py --minutes "$minutes" --out out/soak --node-pid "$node"

@@ -10,6 +10,7 @@
 # --set spacing=0.0015 for a quick coarse run). About 4 min per variant on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export PATH="/usr/bin:$PATH"  # Debian's python3 (numpy, matplotlib) for the table script
 OUT=${VESSEL_OUT:-out/vessel_variants}
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 RUN=./build/devel/lib/mps_sim/mps_run
@@ -27,4 +28,4 @@ for variant in blood elastic empty; do
   # shellcheck disable=SC2086  # SETS values are word lists
   "$RUN" config/scenes/vessel.yaml --out "$OUT/$variant" --quiet $frames ${SETS[$variant]} "$@"
 done
-/usr/bin/python3 scripts/vessel_table.py "$OUT"
+scripts/figures/vessel_table.py "$OUT"

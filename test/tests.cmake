@@ -165,8 +165,7 @@ mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_te
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
-# roscore; scene.launch's required `scene` arg may stay unset). USE_TEST_DEPENDENCIES: rosbag
-# is only a test_depend in package.xml so far (the launch files run it: it should be an exec_depend).
+# roscore; scene.launch's required `scene` arg may stay unset).
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch IGNORE_UNSET_ARGS USE_TEST_DEPENDENCIES DEPENDENCIES mps_sim_node)
 set_tests_properties(_ctest_${PROJECT_NAME}_roslaunch-check_launch PROPERTIES LABELS "ros" TIMEOUT 60)

@@ -2,8 +2,8 @@
 # top and out at the bottom, two tools pushing the wall, a broken part bleeding. The chapter used
 # 15,000 vessel and 7,000 blood particles from a patient's volume (Marching Cubes -> polygons ->
 # particles). Here the geometry is the shipped synthetic aorta (config/geometry/, made by
-# scripts/make_synthetic_aorta.py: a horizontal root turning up into the ascending part, the arch
-# about the origin, the descending part running down further than the root), through the same
+# scripts/data/make_synthetic_aorta.py: a horizontal root turning up into the ascending part, the
+# arch about the origin, the descending part running down further than the root), through the same
 # path: the label volume -> an iso-surface (OpenVDB volumeToMesh) -> a level set -> the lattice.
 # The wall is the 3 mm shell outside the lumen; its two ends are clamped (fixed walls), the rest
 # is elastic. Blood enters through the root (the higher end, x = -31 mm) at a pulsatile 0.1 m/s
@@ -12,7 +12,7 @@
 # the lumen (measured: 1,800 particles missing at 0.4 s after a release), so the tools hold.
 #   the arch pusher comes down 6 mm on the top of the arch, the side pusher presses the descending
 #   part 5 mm from the right, both in 0.15 s, and they hold (the keyframes below; the node takes
-#   them from test/data/bags/aorta_tools_*.bag, made by scripts/make_trajectory_bags.py);
+#   them from data/trajectories/aorta_tools_*.bag, made by scripts/data/make_trajectory_bags.py);
 #   at t = 0.1 s, during the push, a cut opens the arch's outer wall beside the arch pusher (at 60
 #   degrees, where the wall is then: the cut takes the current positions) and the squeezed blood
 #   bleeds through it (bleeding events, the leaked_volume probe). The open outlet has no pressure

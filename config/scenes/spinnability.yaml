@@ -4,7 +4,7 @@
 # (thread_break: event thread_broke with the stretch length), and both halves shrink back.
 # 2,744 fluid particles (a 14 mm cube, l0 = 1 mm) as in the chapter; the grips have 4,440
 # particles (the chapter: 5,007). The grips separate at 0.1 m/s (each moves at 0.05 m/s, 100 mm
-# apart after 1 s); scripts/spinnability_table.py runs the chapter's speeds for each model
+# apart after 1 s); scripts/figures/spinnability_table.py runs the chapter's speeds for each model
 # (Table 1) by overriding the keyframes. The model is Giesekus here; a model takes only its own
 # keys, so Larson is --set effects[1].model=larson --set effects[1].alpha=~ --set
 # effects[1].zeta=0.01 --set effects[1].modulus=20.0 (G = mu0 / lambda), and PTT

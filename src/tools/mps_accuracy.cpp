@@ -7,7 +7,7 @@
 // (problem, dial setting):
 //   problem, dial, value, solver, tolerance, spacing, dt, courant, error, error_reference,
 //   wall_time_per_sim_second, particles, cpu_time_per_sim_second, status
-// scripts/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
+// scripts/figures/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
 //
 //   * error_reference says what the error is measured against (and its unit).
 //   * wall_time_per_sim_second = wall seconds of stepping (probe sampling excluded, no files are

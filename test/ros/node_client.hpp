@@ -16,7 +16,7 @@
 
 namespace mps_test {
 
-// Stamps of the test trajectories: T0 + t (T0 as in scripts/make_trajectory_bags.py).
+// Stamps of the test trajectories: T0 + t (T0 as in scripts/data/make_trajectory_bags.py).
 inline ros::Time stamp_at(double t) {
   return ros::Time(100.0) + ros::Duration(t);
 }

@@ -581,7 +581,7 @@ TEST(PatientGeometry, ImageBallFillsItsVolume) {
 const std::string kAorta = std::string(MPS_SOURCE_DIR) + "/config/geometry/synthetic_aorta.nii.gz";
 const std::string kAortaStl =
     std::string(MPS_SOURCE_DIR) + "/config/geometry/synthetic_aorta_lumen.stl";
-// The volume's -x face (the inlet) and -y face (the outlet), from scripts/make_synthetic_aorta.py.
+// The volume's -x face (the inlet) and -y face (the outlet), from scripts/data/make_synthetic_aorta.py.
 constexpr double kInletX = -0.031, kOutletY = -0.050;
 constexpr double kLumenRadius = 0.004, kArch = 0.015, kInletY = -0.028;
 

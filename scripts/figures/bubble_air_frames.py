@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Where a bubble's air goes, frame by frame, from mps_run's VTU frames (the README's diagnosis of
 the 3D bubble at 1000:1 was measured with it).
 
@@ -6,7 +6,7 @@ the 3D bubble at 1000:1 was measured with it).
       --set materials.air.density=1.2 --set pressure.multiphase_gradient=pairwise \
       --set pressure.relaxation_time=0.01 --set collision.light_distance=0.7 \
       --set output.frame_interval=0.0005
-    /usr/bin/python3 scripts/bubble_air_frames.py out/b3 [--spacing 0.001] [--fastest 4]
+    scripts/figures/bubble_air_frames.py out/b3 [--spacing 0.001] [--fastest 4]
 
 One line per frame: air particles in the bubble (the largest group connected within 2.1 l0, as
 the bubble watch counts it) of those in the water, the fastest air and water particle, the
@@ -25,7 +25,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # mps_output
 from mps_output import read_frames, read_vtu  # noqa: E402
 
 FLUID, WALL = 0, 1

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plots the table of mps_accuracy: error against wall time per simulated second.
 
-    /usr/bin/python3 scripts/plot_accuracy.py [out/accuracy/accuracy.csv] [-o accuracy.png]
+    scripts/figures/plot_accuracy.py [out/accuracy/accuracy.csv] [-o accuracy.png]
                                               [--cost wall|cpu]
 
 One panel per problem, log axes, points coloured by dial (spacing, dt, solver, tolerance) and

@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Table 1 of the chapter as an experiment: the stretch length at break of the spinnability scene
 for each constitutive model and pulling speed.
 
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
-    /usr/bin/python3 scripts/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
+    scripts/figures/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
         [--models giesekus larson ptt] [--speeds 0.018 0.068 0.100 0.140 0.180]
         [--max-stretch 0.05] [--set KEY=VALUE ...] [--seeds N] [--docs]
         [--replot]
@@ -35,7 +35,7 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "config", "scenes", "spinnability.yaml")
 MPS_RUN = os.path.join(ROOT, "build", "devel", "lib", "mps_sim", "mps_run")
 GRIP_X0 = 0.00705  # the grips' frames at t = 0 (config/scenes/spinnability.yaml)

@@ -25,8 +25,8 @@ The defaults give, at spacing 1 mm with a 3 mm wall (offset 0.003, fill hollow, 
 7,176 blood and 14,330 wall particles (test/unit/patient_geometry_test.cpp checks them;
 asked for: about 7,000 and 15,000).
 
-Command (from the repository root; numpy and nibabel are Debian's, so use /usr/bin/python3):
-  /usr/bin/python3 scripts/make_synthetic_aorta.py [--out-dir config/geometry] [--radius 4.0] ...
+Command (from the repository root, Debian's python3 first on PATH: numpy and nibabel are its):
+  scripts/data/make_synthetic_aorta.py [--out-dir config/geometry] [--radius 4.0] ...
 """
 import argparse
 import math
@@ -177,7 +177,7 @@ def write_stl(a, path):
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out-dir", default=os.path.join(here, "..", "config", "geometry"))
+    ap.add_argument("--out-dir", default=os.path.join(here, "..", "..", "config", "geometry"))
     ap.add_argument("--radius", type=float, default=4.0, help="lumen radius (mm)")
     ap.add_argument("--arch", type=float, default=15.0, help="arch radius (mm)")
     ap.add_argument("--ascending", type=float, default=20.0, help="ascending straight (mm)")

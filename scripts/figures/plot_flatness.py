@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Cost per particle-step against size, one line per preconditioner, from mps_bench CSVs.
 
-Usage: /usr/bin/python3 scripts/plot_flatness.py LABEL=FILE.csv [LABEL=FILE.csv ...] --out PNG
+Usage: scripts/figures/plot_flatness.py LABEL=FILE.csv [LABEL=FILE.csv ...] --out PNG
 
 Left: microseconds per particle-step (all particles, walls included) and its PPE-solve part.
 Right: the same per fluid particle (the wall share of the 3D dam break falls from 92 % to 57 %

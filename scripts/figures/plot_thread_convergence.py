@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """The spinnability thread's neck against the stretch, for runs at several spacings.
 
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
@@ -6,7 +6,7 @@
       build/devel/lib/mps_sim/mps_run config/scenes/spinnability.yaml --out out/conv_$l0 \\
           --quiet --no-frames --stop-after thread_broke:0.03 --set spacing=$l0
     done
-    /usr/bin/python3 scripts/plot_thread_convergence.py out/conv_*=... [--out FILE]
+    scripts/figures/plot_thread_convergence.py out/conv_*=... [--out FILE]
 
 Each argument is RUN_DIR=LABEL (the label, e.g. "l0 = 1 mm", names the curve). From each run's
 probes.csv it reads the neck_area probe (the least cross-section of the fluid between the grips,
@@ -26,7 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # mps_output
 from mps_output import read_csv, read_events  # noqa: E402
 
 PULL_SPEED = 0.1  # m/s: the shipped scene's grips part at this speed

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Start-up of homogeneous uniaxial extension for the constitutive models exactly as
 src/effects/viscoelastic/constitutive_model.cpp writes them (RK4, numpy only): the first normal
 stress difference N1 / G = (tau_xx - tau_yy) / G against the Hencky strain, at the Weissenberg
@@ -6,7 +6,7 @@ numbers of the spinnability pulls (Wi = lambda * speed / 4 mm: 2.25 at 0.018 m/s
 0.1 m/s, 22.5 at 0.18 m/s), for the spinnability polymer (lambda = 0.5 s, mu0 = 50 Pa s,
 G = 100 Pa) and a few values of each model's parameter.
 
-    /usr/bin/python3 scripts/uniaxial_extension.py
+    scripts/figures/uniaxial_extension.py
 
 Steady bounds (large Hencky strain, Wi > 1/2): Giesekus tau_xx / G ~ (2 Wi - 1) / alpha
 (extensional viscosity -> 2 mu0 / alpha at high Wi); Larson tau_xx / G ~ 3 / zeta (independent

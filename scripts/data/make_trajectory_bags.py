@@ -1,8 +1,8 @@
-#!/usr/bin/python3
-"""Writes the recorded tool trajectories shipped in test/data/bags/ (this script is their source).
+#!/usr/bin/env python3
+"""Writes the recorded tool trajectories shipped in data/trajectories/ (their source).
 
     export PATH=/usr/bin:$PATH
-    /usr/bin/python3 scripts/make_trajectory_bags.py [--out test/data/bags]
+    scripts/data/make_trajectory_bags.py [--out data/trajectories]
 
 Trajectories 1 and 2 move one tool up and down at fixed x and z, identity orientation, sampled at
 50 Hz, linear between key points.
@@ -161,7 +161,7 @@ def write_tf_bag(path, trajectories):
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join(here, "..", "test", "data", "bags"))
+    ap.add_argument("--out", default=os.path.join(here, "..", "..", "data", "trajectories"))
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     for prefix, trajectories in BAGS.items():
