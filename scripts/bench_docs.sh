@@ -36,7 +36,7 @@ else
     --set pressure.preconditioner=jacobi --csv docs/bench_flatness.csv "$@"
   "$BENCH" --scene config/scenes/dam_break_3d.yaml --sizes "$sizes" --steps 3 \
     --set pressure.preconditioner=amg --csv docs/bench_flatness_amg.csv "$@"
-  /usr/bin/python3 scripts/plot_flatness.py jacobi=docs/bench_flatness.csv \
+  /usr/bin/python3 scripts/figures/plot_flatness.py jacobi=docs/bench_flatness.csv \
     amg=docs/bench_flatness_amg.csv --out docs/bench_flatness.png
 fi
 /usr/bin/python3 scripts/docs_tables.py

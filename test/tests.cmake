@@ -54,6 +54,13 @@ add_test(NAME unit_layers_catches_upward
 set_tests_properties(unit_layers unit_layers_catches_upward PROPERTIES LABELS "unit" TIMEOUT 60)
 set_tests_properties(unit_layers_catches_upward PROPERTIES
   PASS_REGULAR_EXPRESSION "core/upward.hpp: core/ includes mps_sim/sim/")
+# docs/scene-reference.md is what `mps_run --scene-reference` prints from the key tables.
+add_test(NAME unit_scene_reference
+  COMMAND ${CMAKE_COMMAND} -DMPS_RUN=$<TARGET_FILE:mps_run>
+          -DPAGE=${PROJECT_SOURCE_DIR}/docs/scene-reference.md
+          -DOUT=${CMAKE_BINARY_DIR}/scene-reference.md
+          -P ${PROJECT_SOURCE_DIR}/test/docs/check_scene_reference.cmake)
+set_tests_properties(unit_scene_reference PROPERTIES LABELS "unit" TIMEOUT 60)
 mps_add_test(unit_neighbor_search unit test/unit/neighbor_search_test.cpp TIMEOUT 60)
 mps_add_test(unit_reference_density unit test/unit/reference_density_test.cpp TIMEOUT 60)
 mps_add_test(unit_operators unit test/unit/operators_test.cpp TIMEOUT 60)
@@ -158,8 +165,7 @@ mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_te
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
-# roscore; scene.launch's required `scene` arg may stay unset). USE_TEST_DEPENDENCIES: rosbag
-# is only a test_depend in package.xml so far (the launch files run it: it should be an exec_depend).
+# roscore; scene.launch's required `scene` arg may stay unset).
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch IGNORE_UNSET_ARGS USE_TEST_DEPENDENCIES DEPENDENCIES mps_sim_node)
 set_tests_properties(_ctest_${PROJECT_NAME}_roslaunch-check_launch PROPERTIES LABELS "ros" TIMEOUT 60)

@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Table 1 of the chapter as an experiment: the stretch length at break of the spinnability scene
 for each constitutive model and pulling speed.
 
     export PATH=/usr/bin:$PATH OMP_WAIT_POLICY=passive
-    /usr/bin/python3 scripts/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
+    scripts/figures/spinnability_table.py [--out DIR] [--spacing 0.0014] [--jobs 2]
         [--models giesekus larson ptt] [--speeds 0.018 0.068 0.100 0.140 0.180]
         [--max-stretch 0.05] [--set KEY=VALUE ...] [--seeds N] [--docs]
         [--replot]
@@ -36,13 +36,22 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "config", "scenes", "spinnability.yaml")
 MPS_RUN = os.path.join(ROOT, "build", "devel", "lib", "mps_sim", "mps_run")
 GRIP_X0 = 0.00705  # the grips' frames at t = 0 (config/scenes/spinnability.yaml)
 # Table 1 of the chapter: speed (m/s) -> stretch length (mm), Giesekus and Larson.
 CHAPTER = {0.018: (2.3, 14.7), 0.068: (2.3, 21.4), 0.100: (2.4, 22.8), 0.140: (2.4, 25.8),
            0.180: (2.4, 28.4)}
+
+
+# The keys of each model (a model takes only its own): the scene's Giesekus has alpha = 0.5; the
+# Larson and PTT runs replace it with theirs (G = mu0 / lambda = 20 Pa).
+MODEL_SETS = {
+    "giesekus": [],
+    "larson": ["effects[1].alpha=~", "effects[1].zeta=0.01", "effects[1].modulus=20.0"],
+    "ptt": ["effects[1].alpha=~", "effects[1].epsilon=0.01"],
+}
 
 
 def run_one(model, speed, seed, args):
@@ -54,7 +63,7 @@ def run_one(model, speed, seed, args):
             f"tools[0].trajectory[0].t={duration}",
             f"tools[0].trajectory[0].position=[{-x_end}, 0.0, 0.0]",
             f"tools[1].trajectory[0].t={duration}",
-            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"] + args.set
+            f"tools[1].trajectory[0].position=[{x_end}, 0.0, 0.0]"] + MODEL_SETS[model] + args.set
     if seed > 0:
         sets.append(f"bodies[0].jitter_seed={seed}")
     cmd = [MPS_RUN, SCENE, "--out", out, "--quiet", "--no-frames", "--stop-after",
