@@ -7,7 +7,8 @@
        roslaunch mps_sim spinnability.launch                 lock-step (default: the 3D scene runs
                                                              far slower than real time)
        roslaunch mps_sim spinnability.launch mode:=realtime
-       roslaunch mps_sim spinnability.launch overrides:="['effects[1].model=larson']"
+       roslaunch mps_sim spinnability.launch overrides:="['effects[1].model=larson',
+         'effects[1].alpha=~', 'effects[1].zeta=0.01', 'effects[1].modulus=20.0']"
        roslaunch mps_sim spinnability.launch overrides:="['spacing=0.0014']"   coarse, ~5x faster
        roslaunch mps_sim spinnability.launch rviz:=true -->
 <launch>
@@ -22,7 +23,7 @@
   <arg name="cloud_rate" default="5"/>   <!-- Hz (wall clock) -->
   <include file="$(find mps_sim)/launch/tool_press.launch">
     <arg name="scene" value="$(find mps_sim)/config/scenes/spinnability.yaml"/>
-    <arg name="bag" value="$(find mps_sim)/test/data/bags/spinnability_grips_$(arg pose_source).bag"/>
+    <arg name="bag" value="$(find mps_sim)/data/trajectories/spinnability_grips_$(arg pose_source).bag"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="pose_source" value="$(arg pose_source)"/>
     <arg name="play" value="$(arg play)"/>

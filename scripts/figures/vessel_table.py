@@ -5,7 +5,7 @@ For each variant directory under OUT (blood, elastic, empty) reads probes.csv an
 writes OUT/table.csv, OUT/table.md and OUT/variants.png (with --docs also docs/vessel_variants.csv
 and docs/vessel_variants.png, and refreshes the table in docs/elasticity.md):
 
-    /usr/bin/python3 scripts/vessel_table.py [OUT] [--docs]
+    /usr/bin/python3 scripts/figures/vessel_table.py [OUT] [--docs]
 
   peak wall deflection   the largest |x - x0| of any wall particle over the run (mm)
   hold deflection        its mean while the jaw holds still (t in [0.3, 0.4] s)
