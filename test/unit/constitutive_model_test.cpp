@@ -1,13 +1,15 @@
 // The viscoelastic constitutive models (Eq. 35-37) alone, in homogeneous flows, against closed
-// forms of the upper-convected Maxwell model (Bird, Armstrong & Hassager, Dynamics of Polymeric
-// Liquids, vol. 1) and against their own limits: Giesekus with alpha -> 0 and Larson with
-// zeta -> 0 are UCM. RK4 with 2000 steps per 2 relaxation times has a truncation error of order
-// (dt/lambda)^4 ~ 1e-12, so the closed forms are met to 1e-8 relative.
+// forms of the upper-convected Maxwell model and of Giesekus' steady shear (Bird, Armstrong &
+// Hassager, Dynamics of Polymeric Liquids, vol. 1), against the component equations of Eq. 35 and
+// 36 integrated here on their own, and against their limits: Giesekus with alpha -> 0 and Larson
+// with zeta -> 0 are UCM. RK4 with 2000 steps per 2 relaxation times has a truncation error of
+// order (dt/lambda)^4 ~ 1e-12, so the closed forms are met to 1e-8 relative.
 #include "mps_sim/effects/viscoelastic/constitutive_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace mps {
 namespace {
@@ -97,19 +99,200 @@ TEST(ConstitutiveLimits, ExtensionalHardeningOrdersTheModels) {
   EXPECT_GT(ptt(0, 0) - ptt(1, 1), 2.0 * (gie(0, 0) - gie(1, 1)));
 }
 
-TEST(ConstitutiveLimits, NonlinearTermsThinTheShearStress) {
-  // Giesekus (alpha > 0) and Larson (zeta > 0) shear-thin: at a Weissenberg number of 3 their
-  // steady shear stress lies below UCM's mu0 * rate, and Giesekus has a negative second normal
-  // stress difference (tau_yy < 0), which UCM lacks.
-  const double g = 6.0;
-  const Mat3 ucm = homogeneous_stress(UpperConvectedMaxwell(kLambda, kMu0), shear(g), 10.0, 20000);
-  const Mat3 gie = homogeneous_stress(GiesekusModel(kLambda, 0.3, kMu0), shear(g), 10.0, 20000);
-  const Mat3 lar =
-      homogeneous_stress(LarsonModel(kLambda, 0.3, kMu0 / kLambda, kMu0), shear(g), 10.0, 20000);
-  EXPECT_NEAR(ucm(0, 1), kMu0 * g, 1e-6 * kMu0 * g);
-  EXPECT_LT(gie(0, 1), 0.9 * ucm(0, 1));
-  EXPECT_LT(lar(0, 1), ucm(0, 1));
-  EXPECT_LT(gie(1, 1), 0.0);
+// ---- Giesekus (Eq. 35) and Larson (Eq. 36) against answers written here, not taken from the
+// engine. Simple shear u_x = g y. Component by component, with G = mu0 / lambda and
+// (L tau + tau L^T) = [[2 g txy, g tyy, 0], [g tyy, 0, 0], [0, 0, 0]] (Eq. 37):
+//   Giesekus: d txx/dt = 2 g txy - (txx + a/G (txx^2 + txy^2)) / lambda
+//             d txy/dt = g tyy + (mu0 g - txy - a/G (txx txy + txy tyy)) / lambda
+//             d tyy/dt = -(tyy + a/G (txy^2 + tyy^2)) / lambda,   tzz = 0
+//   Larson, with q = 2 zeta lambda / (3 Gl) (D : tau) and D : tau = g txy:
+//             d txx/dt = 2 g txy - (txx + q (txx + Gl)) / lambda
+//             d txy/dt = g tyy + (mu0 g - txy - q txy) / lambda
+//             d tyy/dt = d tzz/dt = -(tyy + q (tyy + Gl)) / lambda
+// (Gl is Larson's own modulus G of Eq. 36, a separate parameter.) These are integrated below by
+// an RK4 of the four components at a quarter of the engine's step; the engine's rk4_step at
+// dt = 1e-3 s = lambda / 500 has a truncation error near 1e-12 relative, so both agree to 1e-8
+// unless a coefficient of Eq. 35 or 36 is wrong (a 1 % error in alpha or zeta moves the shear
+// stress by 0.1-1 %).
+
+constexpr double kDt = 1e-3;
+
+struct Shear4 {  // txx, txy, tyy, tzz
+  double xx = 0, xy = 0, yy = 0, zz = 0;
+  Shear4 operator+(const Shear4& o) const { return {xx + o.xx, xy + o.xy, yy + o.yy, zz + o.zz}; }
+  Shear4 operator*(double s) const { return {s * xx, s * xy, s * yy, s * zz}; }
+};
+
+Shear4 giesekus_shear_rate(const Shear4& t, double alpha, double g) {
+  const double G = kMu0 / kLambda, a = alpha / G;
+  return {2 * g * t.xy - (t.xx + a * (t.xx * t.xx + t.xy * t.xy)) / kLambda,
+          g * t.yy + (kMu0 * g - t.xy - a * (t.xx * t.xy + t.xy * t.yy)) / kLambda,
+          -(t.yy + a * (t.xy * t.xy + t.yy * t.yy)) / kLambda, -(t.zz + a * t.zz * t.zz) / kLambda};
+}
+
+Shear4 larson_shear_rate(const Shear4& t, double zeta, double Gl, double g) {
+  const double q = 2 * zeta * kLambda / (3 * Gl) * g * t.xy;
+  return {2 * g * t.xy - (t.xx + q * (t.xx + Gl)) / kLambda,
+          g * t.yy + (kMu0 * g - t.xy - q * t.xy) / kLambda, -(t.yy + q * (t.yy + Gl)) / kLambda,
+          -(t.zz + q * (t.zz + Gl)) / kLambda};
+}
+
+template <class Rate>
+Shear4 rk4_components(const Rate& f, Shear4 t, double dt, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    const Shear4 k1 = f(t), k2 = f(t + k1 * (0.5 * dt)), k3 = f(t + k2 * (0.5 * dt)),
+                 k4 = f(t + k3 * dt);
+    t = t + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+  }
+  return t;
+}
+
+void expect_same_stress(const Mat3& engine, const Shear4& ref, const std::string& what) {
+  const double scale = std::abs(ref.xx) + std::abs(ref.xy) + std::abs(ref.yy);
+  EXPECT_NEAR(engine(0, 0), ref.xx, 1e-8 * scale) << what;
+  EXPECT_NEAR(engine(0, 1), ref.xy, 1e-8 * scale) << what;
+  EXPECT_NEAR(engine(1, 0), ref.xy, 1e-8 * scale) << what;
+  EXPECT_NEAR(engine(1, 1), ref.yy, 1e-8 * scale) << what;
+  EXPECT_NEAR(engine(2, 2), ref.zz, 1e-8 * scale) << what;
+}
+
+// Steady simple shear of the Giesekus model in closed form (Giesekus 1982; Bird, Armstrong &
+// Hassager, Dynamics of Polymeric Liquids vol. 1, 2nd ed., 1987, the Giesekus model's steady
+// shear functions), with Wi = lambda g:
+//   chi^2 = (sqrt(1 + 16 a (1 - a) Wi^2) - 1) / (8 a (1 - a) Wi^2),
+//   f = (1 - chi) / (1 + (1 - 2 a) chi),
+//   eta / mu0 = (1 - f)^2 / (1 + (1 - 2 a) f),
+//   N1 = Psi1 g^2 = 2 mu0 f (1 - a f) / (lambda a (1 - f)),
+//   tyy = -G f (the second normal stress difference, Psi2 = -mu0 lambda f / Wi^2).
+struct SteadyShear {
+  double txy, n1, tyy;
+};
+SteadyShear giesekus_steady_shear(double a, double g) {
+  const double wi = kLambda * g;
+  const double chi =
+      std::sqrt((std::sqrt(1 + 16 * a * (1 - a) * wi * wi) - 1) / (8 * a * (1 - a) * wi * wi));
+  const double f = (1 - chi) / (1 + (1 - 2 * a) * chi);
+  const double eta = kMu0 * (1 - f) * (1 - f) / (1 + (1 - 2 * a) * f);
+  return {eta * g, 2 * kMu0 * f * (1 - a * f) / (kLambda * a * (1 - f)), -kMu0 / kLambda * f};
+}
+
+TEST(Giesekus, SteadyShearMatchesClosedForm) {
+  // Four points: shear-thinning from mild (Wi 1, 16 % below mu0 g at alpha 0.3) to strong (Wi 10).
+  for (const double a : {0.1, 0.3}) {
+    for (const double g : {2.0, 20.0}) {
+      const SteadyShear exact = giesekus_steady_shear(a, g);
+      // 40 relaxation times: the start-up transient is below 1e-15 of the steady stress.
+      const Mat3 tau = homogeneous_stress(GiesekusModel(kLambda, a, kMu0), shear(g), 20.0, 20000);
+      const std::string at = "alpha " + std::to_string(a) + ", rate " + std::to_string(g);
+      EXPECT_NEAR(tau(0, 1), exact.txy, 1e-8 * exact.txy) << at;
+      EXPECT_NEAR(tau(0, 0) - tau(1, 1), exact.n1, 1e-8 * exact.n1) << at;
+      EXPECT_NEAR(tau(1, 1), exact.tyy, 1e-8 * std::abs(exact.tyy)) << at;
+      EXPECT_NEAR(tau(2, 2), 0.0, 1e-12) << at;
+      EXPECT_LT(exact.txy, kMu0 * g) << "shear-thinning, " << at;
+    }
+  }
+}
+
+TEST(Giesekus, StartUpShearOvershootsAsTheComponentOdeSays) {
+  // Start-up of shear at Wi = 3, alpha = 0.3: the shear stress overshoots its steady value by
+  // 27 % at t = 0.46 s (the independent integration) before settling to the closed form.
+  const double a = 0.3, g = 6.0;
+  const GiesekusModel model(kLambda, a, kMu0);
+  const auto rate = [&](const Shear4& t) { return giesekus_shear_rate(t, a, g); };
+  Mat3 tau = Mat3::Zero();
+  Shear4 ref;
+  double peak = 0.0, peak_ref = 0.0, t_peak = 0.0, t_peak_ref = 0.0;
+  for (int k = 1; k <= 3000; ++k) {
+    tau = rk4_step(model, tau, shear(g), kDt);
+    ref = rk4_components(rate, ref, kDt / 4, 4);
+    if (k % 250 == 0) expect_same_stress(tau, ref, "t = " + std::to_string(k * kDt));
+    if (tau(0, 1) > peak) peak = tau(0, 1), t_peak = k * kDt;
+    if (ref.xy > peak_ref) peak_ref = ref.xy, t_peak_ref = k * kDt;
+  }
+  const double steady = giesekus_steady_shear(a, g).txy;
+  EXPECT_NEAR(peak, peak_ref, 1e-8 * peak_ref);
+  EXPECT_EQ(t_peak, t_peak_ref);
+  EXPECT_GT(peak, 1.2 * steady) << "the start-up overshoot";
+  EXPECT_NEAR(t_peak, 0.461, 2 * kDt);
+  EXPECT_NEAR(tau(0, 1), steady, 1e-3 * steady) << "settled after 6 relaxation times";
+}
+
+TEST(Larson, StartUpShearMatchesTheComponentOde) {
+  // zeta 0.3 and 1, Larson's G equal to mu0 / lambda and half of it: the overshoot (10 % at
+  // zeta 0.3, Wi 3; 61 % at zeta 1, Wi 10) and the approach to the steady state.
+  struct Case {
+    double zeta, Gl, g;
+  };
+  for (const Case c : {Case{0.3, kMu0 / kLambda, 6.0}, Case{0.3, 0.5 * kMu0 / kLambda, 6.0},
+                       Case{1.0, kMu0 / kLambda, 20.0}}) {
+    const LarsonModel model(kLambda, c.zeta, c.Gl, kMu0);
+    const auto rate = [&](const Shear4& t) { return larson_shear_rate(t, c.zeta, c.Gl, c.g); };
+    Mat3 tau = Mat3::Zero();
+    Shear4 ref;
+    for (int k = 1; k <= 3000; ++k) {
+      tau = rk4_step(model, tau, shear(c.g), kDt);
+      ref = rk4_components(rate, ref, kDt / 4, 4);
+      if (k % 250 == 0) {
+        expect_same_stress(tau, ref,
+                           "zeta " + std::to_string(c.zeta) + ", G " + std::to_string(c.Gl) +
+                               ", t = " + std::to_string(k * kDt));
+      }
+    }
+  }
+}
+
+TEST(Larson, SteadyShearSolvesItsAlgebraicEquations) {
+  // Steady shear of Eq. 36: with q = c txy, c = 2 zeta lambda g / (3 Gl), the yy and xy
+  // components give tyy = tzz = -q Gl / (1 + q) and txy (1 + q) = mu0 g + lambda g tyy, one
+  // equation in txy with a single root in (0, mu0 g), found here by bisection; then
+  // txx = (2 lambda g txy - q Gl) / (1 + q).
+  for (const double zeta : {0.1, 0.3, 1.0}) {
+    const double g = 6.0, Gl = kMu0 / kLambda, c = 2 * zeta * kLambda * g / (3 * Gl);
+    const auto residual = [&](double s) {
+      return s * (1 + c * s) - kMu0 * g + kLambda * g * c * s * Gl / (1 + c * s);
+    };
+    double lo = 0.0, hi = kMu0 * g;
+    for (int k = 0; k < 200; ++k) (residual(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+    const double txy = 0.5 * (lo + hi), q = c * txy;
+    const double tyy = -q * Gl / (1 + q), txx = (2 * kLambda * g * txy - q * Gl) / (1 + q);
+    const Mat3 tau =
+        homogeneous_stress(LarsonModel(kLambda, zeta, Gl, kMu0), shear(g), 20.0, 20000);
+    const std::string at = "zeta " + std::to_string(zeta);
+    EXPECT_NEAR(tau(0, 1), txy, 1e-8 * txy) << at;
+    EXPECT_NEAR(tau(0, 0), txx, 1e-8 * txx) << at;
+    EXPECT_NEAR(tau(1, 1), tyy, 1e-8 * std::abs(tyy)) << at;
+    EXPECT_NEAR(tau(2, 2), tyy, 1e-8 * std::abs(tyy)) << at;
+    EXPECT_LT(txy, kMu0 * g) << "shear-thinning, " << at;
+  }
+}
+
+TEST(Larson, StartUpExtensionMatchesTheComponentOde) {
+  // Uniaxial extension L = r diag(1, -1/2, -1/2): D : tau = r (txx - (tyy + tzz) / 2), so with
+  // tyy = tzz = t2 and q = 2 zeta lambda / (3 Gl) r (txx - t2):
+  //   d txx/dt = 2 r txx + (2 mu0 r - txx - q (txx + Gl)) / lambda
+  //   d t2/dt  = -r t2 + (-mu0 r - t2 - q (t2 + Gl)) / lambda.
+  // At Wi = lambda r = 2 (beyond UCM's blow-up at 1/2) the Larson term keeps the stress bounded.
+  const double zeta = 0.3, Gl = kMu0 / kLambda, r = 4.0;
+  const LarsonModel model(kLambda, zeta, Gl, kMu0);
+  const auto rate = [&](const Shear4& t) {  // xx and yy used; xy, zz stay 0
+    const double q = 2 * zeta * kLambda / (3 * Gl) * r * (t.xx - t.yy);
+    return Shear4{2 * r * t.xx + (2 * kMu0 * r - t.xx - q * (t.xx + Gl)) / kLambda, 0.0,
+                  -r * t.yy + (-kMu0 * r - t.yy - q * (t.yy + Gl)) / kLambda, 0.0};
+  };
+  Mat3 tau = Mat3::Zero();
+  Shear4 ref;
+  for (int k = 1; k <= 4000; ++k) {
+    tau = rk4_step(model, tau, extension(r), kDt);
+    ref = rk4_components(rate, ref, kDt / 4, 4);
+    if (k % 500 == 0) {
+      const std::string at = "t = " + std::to_string(k * kDt);
+      EXPECT_NEAR(tau(0, 0), ref.xx, 1e-8 * std::abs(ref.xx)) << at;
+      EXPECT_NEAR(tau(1, 1), ref.yy, 1e-8 * std::abs(ref.xx)) << at;
+      EXPECT_NEAR(tau(2, 2), ref.yy, 1e-8 * std::abs(ref.xx)) << at;
+    }
+  }
+  EXPECT_TRUE(tau.allFinite());
+  EXPECT_LT(tau(0, 0), 1e3 * kMu0 * r) << "bounded where UCM's diverges";
 }
 
 TEST(Rk4, IsFourthOrder) {
