@@ -2,13 +2,29 @@
 // drives the probe through approach, press, hold and release, one PoseStamped at a time, waiting
 // for the wrench of each stamp (so no pose is dropped and the run is reproducible).
 //
-// (b) force: ~0 before contact, clearly up during the hold, ~0 again once the tip is out.
-//     Expected scale: the probe is w = 0.04 m wide, its tip d = 0.07 m under the surface during
-//     the hold; the hydrostatic force on the tip is rho g d w = 1000 * 9.81 * 0.07 * 0.04 ≈ 27 N/m.
-//     The MPS wrench is noisy from step to step (single samples range over 5-100 N/m), so the
-//     test asks for the time average over the hold (15 samples) to lie within 0.5-2.5 times that
-//     estimate (measured: ~36 N/m; mps_run's tool_wrench probe over the same hold: ~29 N/m).
-// (c) determinism: ~reset, then the same poses again: every wrench and the final sim time are
+// (b) force: ~0 before contact, ~0 again once the tip is out, and during the hold Archimedes:
+//     the probe (w = 0.04 m wide) holds its tip d = 0.07 m below the water's initial surface in a
+//     tank L = 0.3 m wide, so the water it displaces raises the level by dh = w d / (L - w) =
+//     10.8 mm and the upward force is F = rho g w (d + dh) = 31.7 N/m. Error budget:
+//      - MPS puts p = 0 on the centres of the surface particles, l0/2 = 5 mm below the water's
+//        top, and the tool feels the pressure on its own particles, the lowest l0/2 above its
+//        tip: the effective depth is uncertain by about l0/2, 6 % of d + dh (the static twin,
+//        validation_tool_buoyancy, measures -2 %);
+//      - the hold lasts 0.3 s right after a 0.2 m/s press, and the wrench of one step scatters by
+//        about 20 N/m (standard MPS pressure noise), correlated over about 15 ms: the standard
+//        error of the hold mean, from the scatter of its 20 block means of 15 ms, is 2-3 N/m.
+//        The mean must lie within 6 % + 3 standard errors of F, and the standard error itself
+//        below 15 % of F.
+//     Measured: 33.09 N/m (standard error 2.6). The same hold run as mps_run runs it (the scene's
+//     own trajectory) gives 33.8 N/m, and runs that differ only in round-off (max_dt 0.49, 0.499,
+//     0.45, 0.25 ms) 29.6-32.5 N/m: the spread of the noise, about one standard error. mps_run's
+//     probes.csv samples the wrench every probe_every = 20 steps only (15 samples in the hold),
+//     which scatters its hold mean by another 3-5 N/m.
+// (c) the node is the engine: the same poses fed to an mps::Session in this process at the sim
+//     times the node derives from their stamps, stepped to each stamp as the node steps, give
+//     bit-identical wrenches at every step. At 50 Hz every stamp is a multiple of the scene's
+//     max_dt (0.5 ms), so the node takes no shortened step to land on a stamp: 40 steps per pose.
+// (d) determinism: ~reset, then the same poses again: every wrench and the final sim time are
 //     bit-identical.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -16,7 +32,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "mps_sim/sim/session.hpp"
 #include "node_client.hpp"
 
 namespace {
@@ -60,6 +79,56 @@ PressRun drive(NodeClient& client) {
   return run;
 }
 
+// The engine alone (no ROS), fed the same poses at the sim times the node computes from their
+// stamps, (stamp - first stamp) in ROS's nanoseconds, and stepped to each as the node does.
+std::vector<Sample> offline_run() {
+  mps::Session session(std::string(MPS_SOURCE_DIR) + "/config/scenes/tool_press_2d.yaml",
+                       mps::LoadOptions{});
+  mps::World& w = session.world();
+  const int probe = w.tools.find("probe");
+  w.tools.clear_timeline(probe);
+  std::vector<Sample> out;
+  for (int k = 0; k < kPoses; ++k) {
+    const double t = k / kRate;
+    const double sim_t = (mps_test::stamp_at(t) - mps_test::stamp_at(0.0)).toSec();
+    mps::Pose pose;
+    pose.position = mps::Vec3(kX, mps_test::press_y(t), 0.0);
+    EXPECT_EQ(w.tools.add_pose(probe, std::max(sim_t, w.time + 1e-9), pose), "");
+    while (w.time < sim_t - 1e-9) {
+      session.advance_to(sim_t, 1);
+      Sample x;
+      x.t = w.time;
+      x.wrench.force.x = w.tools.tool(probe).wrench.force.x();
+      x.wrench.force.y = w.tools.tool(probe).wrench.force.y();
+      x.wrench.torque.z = w.tools.tool(probe).wrench.torque.z();
+      out.push_back(x);
+    }
+  }
+  return out;
+}
+
+// The standard error of the mean force y over [t0, t1], from the scatter of the means of blocks of
+// 30 steps (15 ms, longer than the force's correlation time).
+double standard_error_fy(const std::vector<Sample>& s, double t0, double t1) {
+  std::vector<double> blocks;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& x : s) {
+    if (x.t < t0 - 1e-9 || x.t > t1 + 1e-9) continue;
+    sum += x.wrench.force.y;
+    if (++n == 30) {
+      blocks.push_back(sum / n);
+      sum = 0.0;
+      n = 0;
+    }
+  }
+  if (blocks.size() < 2) return std::nan("");
+  double mean = 0.0, var = 0.0;
+  for (const double b : blocks) mean += b / blocks.size();
+  for (const double b : blocks) var += (b - mean) * (b - mean) / (blocks.size() - 1);
+  return std::sqrt(var / blocks.size());
+}
+
 double mean_fy(const std::vector<Sample>& s, double t0, double t1, double* max_abs = nullptr) {
   double sum = 0.0, peak = 0.0;
   int n = 0;
@@ -91,8 +160,8 @@ TEST_F(Lockstep, PressHoldRelease) {
   first_ = drive(*client_);
   ASSERT_FALSE(HasFailure());
   const auto& s = first_.samples;
-  // Lock-step publishes one wrench per step (adaptive dt <= 0.5 ms: at least 3200 for 1.6 s).
-  ASSERT_GE(s.size(), static_cast<std::size_t>(1.6 / 0.0005) - 1) << "one wrench per step";
+  // Lock-step publishes one wrench per step: 40 steps of max_dt = 0.5 ms per 20 ms pose.
+  ASSERT_EQ(s.size(), 3200u) << "one wrench per step, no shortened step";
   for (const auto& x : s) ASSERT_TRUE(mps_test::finite(x.wrench)) << "t = " << x.t;
 
   // Before contact: the tip (lowest tool particles 0.005 m above it) stays above the water
@@ -101,15 +170,18 @@ TEST_F(Lockstep, PressHoldRelease) {
   mean_fy(s, 0.0, 0.3, &peak_before);
   EXPECT_LT(peak_before, 0.5) << "force before contact";
 
-  // Hold (0.7-1.0 s): pushed up by the water.
+  // Hold (0.7-1.0 s): Archimedes with the level rise (header).
   double peak_hold = 0.0;
   const double hold = mean_fy(s, 0.7, 1.0, &peak_hold);
+  const double error = standard_error_fy(s, 0.7, 1.0);
   RecordProperty("mean_fy_hold", std::to_string(hold));
-  RecordProperty("peak_fy_hold", std::to_string(peak_hold));
-  const double hydrostatic = 1000.0 * 9.81 * 0.07 * 0.04;  // rho g d w, N/m
-  EXPECT_GT(hold, 0.5 * hydrostatic) << "mean force y during the hold (N/m)";
-  EXPECT_LT(hold, 2.5 * hydrostatic) << "mean force y during the hold (N/m)";
-  EXPECT_LT(peak_hold, 10.0 * hydrostatic);
+  RecordProperty("standard_error_fy_hold", std::to_string(error));
+  const double w = 0.04, d = 0.07, L = 0.3;
+  const double archimedes = 1000.0 * 9.81 * w * (d + w * d / (L - w));  // 31.7 N/m
+  EXPECT_LT(error, 0.15 * archimedes) << "the hold's force is noisier than standard MPS";
+  EXPECT_NEAR(hold, archimedes, 0.06 * archimedes + 3.0 * error)
+      << "mean force y during the hold (N/m), standard error " << error;
+  EXPECT_LT(peak_hold, 10.0 * archimedes);
   // The press phase also pushes it up on average.
   EXPECT_GT(mean_fy(s, 0.5, 0.7), 2.0);
 
@@ -118,9 +190,9 @@ TEST_F(Lockstep, PressHoldRelease) {
   EXPECT_LT(std::abs(after), 0.5) << "mean force y after release";
   EXPECT_LT(peak_after, 2.0) << "force after release";
   std::printf(
-      "mean fy: hold %.2f N/m (peak %.2f), after release %.3f (peak %.3f), before contact "
-      "peak %.3f\n",
-      hold, peak_hold, after, peak_after, peak_before);
+      "mean fy: hold %.2f N/m (standard error %.2f, peak %.2f; Archimedes %.2f), after release "
+      "%.3f (peak %.3f), before contact peak %.3f\n",
+      hold, error, peak_hold, archimedes, after, peak_after, peak_before);
 
   // Wrenches come in the probe frame: identity orientation, so torque is about z only (2D).
   for (const auto& x : s) {
@@ -129,6 +201,22 @@ TEST_F(Lockstep, PressHoldRelease) {
     EXPECT_EQ(x.wrench.torque.y, 0.0);
   }
   EXPECT_NEAR(first_.final_sim_time, 1.6, 1e-9);
+}
+
+TEST_F(Lockstep, NodeWrenchesAreTheEngines) {
+  ASSERT_FALSE(first_.samples.empty()) << "needs the run of PressHoldRelease";
+  const std::vector<Sample> offline = offline_run();
+  const auto& s = first_.samples;
+  ASSERT_EQ(offline.size(), s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    ASSERT_EQ(
+        (mps_test::stamp_at(0.0) + ros::Duration(offline[k].t) - mps_test::stamp_at(0.0)).toSec(),
+        s[k].t)
+        << "step " << k;
+    ASSERT_EQ(offline[k].wrench.force.x, s[k].wrench.force.x) << "t = " << s[k].t;
+    ASSERT_EQ(offline[k].wrench.force.y, s[k].wrench.force.y) << "t = " << s[k].t;
+    ASSERT_EQ(offline[k].wrench.torque.z, s[k].wrench.torque.z) << "t = " << s[k].t;
+  }
 }
 
 TEST_F(Lockstep, ResetReplaysBitIdentically) {
