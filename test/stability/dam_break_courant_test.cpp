@@ -16,22 +16,27 @@
 // The run is stopped at the first step that violates a bound (so an exploding run cannot grow
 // the neighbour grid without limit), and the failure names the step, time and bound.
 //
-// Measured on this engine (2D, 1 thread; max speed / max density error / rollbacks):
-//   fixed dt = 1 ms (Courant ~0.2, the scene's own):  4.88 m/s / 0.17 / 0
-//   fixed dt = 2 ms:                                  5.89 m/s / 0.47 / 1
-//   fixed dt = 4 ms:                                  4.24 m/s / 0.32 / 13
-//   adaptive, courant 0.5 (max_dt 10 ms):             6.27 m/s / 0.39 / 24
-//   adaptive, courant 1.0 (max_dt 10 ms):             7.54 m/s / 0.46 / 56
-// History: before stability.max_courant defaulted to 0.5 and the scene set max_speed 10 m/s,
-// the last three variants failed (fixed 4 ms: particles thrown through the walls; courant 0.5:
-// SimulationFailure at the wall impact, t = 0.348 s; courant 1.0: a rollback accepted a retry at
-// dt = 1.2e-5 s with 949 m/s and the state exploded). The mechanism is still there for scenes
-// without a physical max_speed: a rollback halves dt, but a velocity that comes from the
-// pressure correction of an existing density error grows like 1/dt (the PPE source is
-// (n* - n0) / dt^2), so max|u| dt / l0 does not drop and the retry at a small dt is accepted with
-// a huge speed (see overlap_test.cpp).
+// The adaptive variants ask for Courant 0.5 and 1 with max_dt 10 ms; what runs is set by the
+// guard stability.max_courant (0.5 by default): a step whose end state exceeds it is rolled back,
+// and the step grows back by 10 % per good step. The test records the Courant number of every
+// accepted step (dt times the fastest speed at the step's start, over l0) and prints its median
+// and largest; both requests run at about a third, so the names say "capped". The dam break at
+// the requested Courant numbers, with the guards lifted, is stability_hard_cases'
+// DamBreakCourantSweep (stable to 0.25; beyond, it blows up: a rollback halves dt, but a velocity
+// that comes from the pressure correction of an existing density error grows like 1/dt, since the
+// PPE source is (n* - n0) / dt^2, so the retry at a small dt is accepted with a huge speed unless
+// a physical max_speed refuses it).
+//
+// Measured on this engine (2D, 1 thread; max speed / max density error / rollbacks / accepted
+// Courant median and largest):
+//   fixed dt = 1 ms (the scene's own):                4.88 m/s / 0.17 / 0  / 0.11 / 0.20
+//   fixed dt = 2 ms:                                  4.31 m/s / 0.27 / 0  / 0.21 / 0.34
+//   fixed dt = 4 ms:                                  4.24 m/s / 0.32 / 13 / 0.34 / 0.50
+//   adaptive, courant 0.5 (max_dt 10 ms):             7.22 m/s / 0.47 / 24 / 0.37 / 0.50
+//   adaptive, courant 1.0 (max_dt 10 ms):             7.54 m/s / 0.46 / 57 / 0.33 / 0.50
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -135,7 +140,11 @@ TEST_P(DamBreakLargeStep, StaysBoundedThroughTheImpact) {
   SimulationRun run(scene, options);
   std::string bad;
   double max_speed = 0.0, max_density_error = 0.0;
+  double u_start = 0.0;         // the fastest speed at the start of the next step
+  std::vector<double> courant;  // of each accepted step while the water moves (u_max > 1 m/s)
   const RunSummary s = run.run([&](const StepReport& r) {
+    if (u_start > 1.0) courant.push_back(r.dt * u_start / l0);
+    u_start = r.max_speed;
     max_speed = std::max(max_speed, r.max_speed);
     max_density_error = std::max(max_density_error, r.max_density_error);
     bad = violation(w, r, b, spilled);
@@ -148,7 +157,13 @@ TEST_P(DamBreakLargeStep, StaysBoundedThroughTheImpact) {
   std::cout << "[dam break " << v.name << "] steps " << s.steps << ", t = " << w.time
             << " s, rollbacks " << s.rollbacks << ", max speed " << max_speed
             << " m/s, max density error " << max_density_error << ", spilled over the walls "
-            << spilled.size() << "\n";
+            << spilled.size();
+  std::sort(courant.begin(), courant.end());
+  if (!courant.empty()) {
+    std::cout << ", accepted Courant median " << courant[courant.size() / 2] << ", largest "
+              << courant.back();
+  }
+  std::cout << "\n";
 
   EXPECT_TRUE(s.failure.empty()) << s.failure;
   EXPECT_TRUE(bad.empty()) << bad;
@@ -159,6 +174,10 @@ TEST_P(DamBreakLargeStep, StaysBoundedThroughTheImpact) {
   EXPECT_EQ(w.count(ParticleKind::Fluid) + s.particles_left, fluid0);
   EXPECT_LE(s.particles_left, spilled.size());
   EXPECT_LE(spilled.size(), fluid0 / 20) << "more than 5 % of the water went over the walls";
+  // Every accepted step is within the guard: max_courant 0.5 by the step's end speed, so by its
+  // start speed (recorded here) at most 10 % more after a deceleration.
+  ASSERT_FALSE(courant.empty());
+  EXPECT_LE(courant.back(), 1.1 * 0.5);
   // Every rollback is reported as an event.
   int rollback_events = 0;
   for (const auto& e : scene.stepper->events().all()) rollback_events += e.type == "rollback";
@@ -171,8 +190,8 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"fixed_dt_1ms", {"time_step={mode: fixed, dt: 0.001}"}},
         Variant{"fixed_dt_2ms", {"time_step={mode: fixed, dt: 0.002}"}},
         Variant{"fixed_dt_4ms", {"time_step={mode: fixed, dt: 0.004}"}},
-        Variant{"courant_0_5", {"time_step={mode: adaptive, max_dt: 0.01, courant: 0.5}"}},
-        Variant{"courant_1_0", {"time_step={mode: adaptive, max_dt: 0.01, courant: 1.0}"}}),
+        Variant{"courant_0_5_capped", {"time_step={mode: adaptive, max_dt: 0.01, courant: 0.5}"}},
+        Variant{"courant_1_0_capped", {"time_step={mode: adaptive, max_dt: 0.01, courant: 1.0}"}}),
     [](const ::testing::TestParamInfo<Variant>& info) { return std::string(info.param.name); });
 
 }  // namespace

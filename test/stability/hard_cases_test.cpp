@@ -3,8 +3,11 @@
 // so (a "rollback" event) and recovers -- or, when it cannot, fails with the last good state.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/simulation_run.hpp"
@@ -44,38 +47,125 @@ int count_events(const Stepper& s, const std::string& type) {
   return n;
 }
 
-// Dam break with the adaptive step at Courant numbers 0.5, 1 and 2 (the usual choice is 0.1-0.2).
-// Free fall from the column's 0.5 m gives sqrt(2 g H) = 3.1 m/s; the scene's max_speed (10 m/s,
-// about three times that) rolls back any step that exceeds it. The tank walls are raised from
-// 0.6 m to 2 m so that splashes, which MPS throws over a 0.6 m wall at Courant 0.5, stay inside:
-// "no particle lost" is then a property of the numerics, not of the tank's height. Walls are
-// 4 l0 = 0.1 m thick.
-class DamBreakCourant : public ::testing::TestWithParam<double> {};
+// The dam break over a Courant sweep. The Courant number of a step is dt u_max / l0 with u_max
+// the fastest particle at the step's start (what the adaptive step sizes dt by); the run records
+// it for every accepted step. The tank walls are raised from 0.6 m to 2 m so that splashes stay
+// inside: "no particle lost" is then a property of the numerics, not of the tank's height.
+// Independent answer: the collapse only converts potential energy into motion and dissipates it
+// (viscosity, the inelastic collision model): the mechanical energy E = sum m (u^2 / 2 + g y)
+// never exceeds its initial value E0 = 306 J/m. Tolerance: a rise of 0.5 % of E0. In the stable
+// range the largest rise measured is 0.04 % (the PPE's compressibility and the first-order time
+// integration), and an unstable run gains 6-10 % at the impact on the far wall before it blows
+// up, so the bound separates the two by an order of magnitude either way.
+struct CourantRun {
+  RunSummary summary;
+  std::vector<double> courant;   // of each accepted step while u_max > 1 m/s (the collapse)
+  double max_energy_rise = 0.0;  // max (E - E0) / E0
+  Health health;
+  std::size_t particles_before = 0, particles_after = 0;
+  int rollback_events = 0;
+};
 
-TEST_P(DamBreakCourant, StaysBounded) {
+CourantRun dam_break_at(const std::vector<std::string>& overrides) {
   const auto registry = EffectRegistry::builtin();
-  const double courant = GetParam();
-  Scene scene = load_scene(
-      scene_file("dam_break_2d.yaml"), registry,
-      {"time_step={mode: adaptive, max_dt: 0.005, courant: " + std::to_string(courant) + "}",
-       "bodies[1].max=[1.0, 2.0]"});
-  const std::size_t n0 = scene.world->particles.size();
+  std::vector<std::string> o = overrides;
+  o.push_back("bodies[1].max=[1.0, 2.0]");
+  Scene scene = load_scene(scene_file("dam_break_2d.yaml"), registry, o);
+  const World& w = *scene.world;
+  const double l0 = w.spacing, mass = 1000.0 * l0 * l0;
+  const auto energy = [&] {
+    double e = 0.0;
+    const auto& p = w.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == ParticleKind::Fluid) {
+        e += mass * (0.5 * p.velocity[i].squaredNorm() + 9.81 * p.position[i].y());
+      }
+    }
+    return e;
+  };
+  CourantRun c;
+  c.particles_before = w.particles.size();
+  const double e0 = energy();
   RunOptions options;
   options.duration = 1.0;
   SimulationRun run(scene, options);
-  const RunSummary s = run.run();
-  ASSERT_TRUE(s.completed) << s.failure;
-  const Health h = check(*scene.world, Vec3(-0.11, -0.11, 0), Vec3(1.11, 2.0, 0));
-  EXPECT_TRUE(h.finite);
-  EXPECT_TRUE(h.inside);
-  EXPECT_LE(h.max_speed, 10.0);
-  EXPECT_EQ(scene.world->particles.size(), n0);
-  EXPECT_LT(s.max_density_error, 0.5);
-  // Any rollback is reported as an event.
-  EXPECT_EQ(count_events(*scene.stepper, "rollback"), s.rollbacks);
+  double u_start = 0.0;  // u_max at the start of the next step
+  c.summary = run.run([&](const StepReport& r) {
+    if (u_start > 1.0) c.courant.push_back(r.dt * u_start / l0);
+    u_start = r.max_speed;
+    c.max_energy_rise = std::max(c.max_energy_rise, energy() / e0 - 1.0);
+    return true;
+  });
+  c.health = check(w, Vec3(-0.11, -0.11, 0), Vec3(1.11, 2.0, 0));
+  c.particles_after = w.particles.size();
+  c.rollback_events = count_events(*scene.stepper, "rollback");
+  std::sort(c.courant.begin(), c.courant.end());
+  return c;
 }
 
-INSTANTIATE_TEST_SUITE_P(Courant, DamBreakCourant, ::testing::Values(0.5, 1.0, 2.0));
+double median(const std::vector<double>& v) {
+  return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+
+void expect_sound(const CourantRun& c) {
+  ASSERT_TRUE(c.summary.completed) << c.summary.failure;
+  EXPECT_TRUE(c.health.finite);
+  EXPECT_TRUE(c.health.inside);
+  EXPECT_EQ(c.particles_after, c.particles_before);
+  EXPECT_LT(c.max_energy_rise, 0.005) << "the mechanical energy rose";
+  EXPECT_EQ(c.rollback_events, c.summary.rollbacks) << "every rollback is an event";
+}
+
+// Stable range: Courant 0.1 and 0.25 requested, with the stepper's guards out of the way
+// (max_courant twice the request, max_speed 100 m/s, 30 times the free-fall speed): the collapse
+// runs at the requested number (the median accepted step within 1 % of it) and conserves what it
+// must. Measured: medians 0.100 and 0.250, energy rise 0.04 % and below 0.
+class DamBreakCourantSweep : public ::testing::TestWithParam<double> {};
+
+TEST_P(DamBreakCourantSweep, RunsAtTheRequestedCourantNumber) {
+  const double courant = GetParam();
+  const CourantRun c = dam_break_at(
+      {"time_step={mode: adaptive, max_dt: 0.005, courant: " + std::to_string(courant) + "}",
+       "stability={max_courant: " + std::to_string(2 * courant) + ", max_speed: 100.0}"});
+  std::printf(
+      "Courant %.2f requested: accepted median %.3f over %zu steps, energy rise %.2g, "
+      "rollbacks %d\n",
+      courant, median(c.courant), c.courant.size(), c.max_energy_rise, c.summary.rollbacks);
+  expect_sound(c);
+  ASSERT_GT(c.courant.size(), 50u);
+  EXPECT_NEAR(median(c.courant), courant, 0.01 * courant);
+}
+
+INSTANTIATE_TEST_SUITE_P(Courant, DamBreakCourantSweep, ::testing::Values(0.1, 0.25));
+
+// Beyond the stable range the request is not what runs. Without the guards the dam break blows up
+// (measured: Courant 0.5 at max_dt 2.5 ms and 0.7 at 5 ms gain 6-10 % energy at the impact and
+// fail; Courant 1 and 2 fail by t = 0.26 s); with the scene's guards (stability.max_courant 0.5,
+// the default, and its max_speed 10 m/s) a step whose end state exceeds Courant 0.5 is rolled back
+// and the step grows back slowly, so a request of 0.5, 1 or 2 runs at about 0.33 (median, measured
+// by the step's start speed; at most 0.5 by its end speed) and Courant 1 and 2 give the same run.
+// What is checked: the run is sound as above, the accepted steps stay within the guard (by the
+// start speed, which can exceed the end speed's 0.5 by a deceleration: at most 10 %), and the
+// rollbacks that enforce it are reported.
+class DamBreakAboveStableCourant : public ::testing::TestWithParam<double> {};
+
+TEST_P(DamBreakAboveStableCourant, IsCappedByMaxCourant) {
+  const double courant = GetParam();
+  const CourantRun c = dam_break_at(
+      {"time_step={mode: adaptive, max_dt: 0.005, courant: " + std::to_string(courant) + "}"});
+  std::printf(
+      "Courant %.1f requested: accepted median %.3f, largest %.3f over %zu steps, energy "
+      "rise %.2g, rollbacks %d\n",
+      courant, median(c.courant), c.courant.empty() ? 0.0 : c.courant.back(), c.courant.size(),
+      c.max_energy_rise, c.summary.rollbacks);
+  expect_sound(c);
+  ASSERT_FALSE(c.courant.empty());
+  EXPECT_LE(c.courant.back(), 1.1 * 0.5);
+  EXPECT_LT(median(c.courant), 0.5);
+  EXPECT_GT(c.summary.rollbacks, 0) << "the guard rolled steps back";
+}
+
+INSTANTIATE_TEST_SUITE_P(Courant, DamBreakAboveStableCourant, ::testing::Values(0.5, 1.0, 2.0));
 
 // 10^4 steps of water at rest (coarse, l0 = 0.05 m, so it stays quick). Standard MPS lets the
 // square lattice rearrange and its pressure is noisy; the motion must stay a small fraction of the
