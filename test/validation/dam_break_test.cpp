@@ -9,25 +9,31 @@
 // The front is the largest x of a water particle plus l0/2 (a particle stands for an l0 x l0 cell,
 // so Z = 1 at t = 0 exactly).
 //
-// What was measured and why the tolerances are what they are:
-//  - The simulated front leads the experiment: Z is 12-22 % ahead for T < 1.6, 8 % at T = 2.5,
-//    3 % at T = 2.95; as a time shift, the simulation reaches the measured Z between 0.07 and
-//    0.31 in T earlier (mean 0.22). This is the known behaviour of 2D particle simulations against
-//    this experiment: the experiment's column is released by removing a gate, which takes a
-//    finite time and retards the start, and the real floor has friction; the simulation starts
-//    instantly on a slip-free (inviscid-like) floor. It is not a resolution effect: a run at
-//    l0 = 0.0125 m (dt = 0.5 ms, the same Courant number) is within 1.4-4.5 % of the l0 = 0.025 m
-//    run and leads the experiment by 0.16-0.33 in T. Tolerances: the time lead must lie in
-//    [-0.1, 0.4] at every point, the relative Z error in [-5 %, +25 %], and the last point before
-//    the wall (T = 2.95) within 8 %; the two resolutions must agree within 7 %.
-//  - Arrival at the far wall: the front is within l0 of the wall (Z >= 3.95) at t = 0.341 s
-//    (coarse) and 0.332 s (fine); Martin & Moyce's fronts pass Z = 4 at T ~ 3.2-3.25, t ~ 0.36 s
-//    (linear interpolation of their last points). Window: 0.30 s <= t <= 0.40 s.
+// The experiment starts late: its column is released by removing a gate, which takes a finite
+// time, while the simulation starts at once (and on a slip floor). So the comparison fits one
+// number, the experiment's gate delay dT (the simulated Z at T - dT against the measured Z at T,
+// least squares over all nine points), and then asks every point to agree.
+//  - The delay must be positive and below 0.4 (45 ms at this column, 10-15 ms at Martin & Moyce's
+//    columns of 1.1 and 2.25 in), and the same at both resolutions within 0.05: it belongs to the
+//    experiment, not to the grid. Measured: 0.234 (l0 = 0.025 m) and 0.260 (l0 = 0.0125 m).
+//  - Error budget of each point after the shift: the digitised figure and the experiment's own
+//    scatter, 2.5 % (the two column sizes differ by 2.1-2.3 % at the same T); the resolution,
+//    4.5 % at l0 = 0.025 m (the largest difference from the run at half the spacing) and half of
+//    it at l0 = 0.0125 m (first order); the floor friction of the experiment, which slows its
+//    front late and which no shift removes, is inside these. Tolerances 7 % and 5 %. Measured:
+//    within -6.6 ... +5.2 % (RMS 3.6 %) and -3.9 ... +3.9 % (RMS 2.3 %), the largest at the last
+//    point, T = 2.95, where friction has acted longest.
+//  - Arrival at the far wall (Z >= 3.95, the front within l0 of it): Martin & Moyce's fronts
+//    pass Z = 4 at T = 3.20-3.25 (linear extrapolation of their last points); the simulated
+//    arrival plus the fitted delay must lie within 0.1 of 3.225 (that spread plus the 0.08
+//    between the two resolutions). Measured: 3.26 and 3.20.
+//  - The two resolutions agree within 7 % at every T (measured 1.4-4.5 %).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -87,8 +93,11 @@ Front run_dam_break(const std::vector<std::string>& overrides) {
   const auto& cols = run.probe_columns();
   const auto kx =
       static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "front_x") - cols.begin());
-  EXPECT_LT(kx, cols.size()) << "the scene lost its front_x probe";
   Front f;
+  if (kx >= cols.size()) {
+    ADD_FAILURE() << "the scene lost its front_x probe";
+    return f;  // empty: the callers assert on its size
+  }
   for (const auto& row : run.probe_rows()) {
     const double t = row[0];
     const double Z = (row[kx] + 0.5 * l0) / kA;
@@ -99,42 +108,63 @@ Front run_dam_break(const std::vector<std::string>& overrides) {
   return f;
 }
 
-void compare_with_experiment(const Front& f, const char* label) {
-  double max_lead = -1e9, min_lead = 1e9;
+// The gate delay dT that best aligns the simulated front with the experiment's (least squares
+// of the relative Z error over all points, scanned in steps of 0.001).
+double fitted_gate_delay(const Front& f) {
+  double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 600; ++k) {
+    const double delay = 0.001 * k;
+    double cost = 0.0;
+    for (const auto* set : {&kMartinMoyce1125, &kMartinMoyce225}) {
+      for (const auto& p : *set) cost += std::pow(f.at(p.T - delay) / p.Z - 1.0, 2);
+    }
+    if (cost < best_cost) best_cost = cost, best = delay;
+  }
+  return best;
+}
+
+// Compares the front, shifted by the fitted gate delay, with every point; returns the delay.
+double compare_with_experiment(const Front& f, const char* label, double tolerance) {
+  const double delay = fitted_gate_delay(f);
+  double sum2 = 0.0;
+  int n = 0;
   for (const auto* set : {&kMartinMoyce1125, &kMartinMoyce225}) {
     for (const auto& p : *set) {
-      const double Zs = f.at(p.T);
-      const double rel = Zs / p.Z - 1.0;
-      const double lead = p.T - f.time_of(p.Z);  // > 0: the simulation is ahead
-      max_lead = std::max(max_lead, lead);
-      min_lead = std::min(min_lead, lead);
-      std::cout << "[dam break " << label << "] T = " << p.T << ": Z exp " << p.Z << ", sim " << Zs
-                << " (" << 100 * rel << " %), time lead " << lead << "\n";
-      EXPECT_GT(rel, -0.05) << "T = " << p.T;
-      EXPECT_LT(rel, 0.25) << "T = " << p.T;
-      EXPECT_GT(lead, -0.1) << "T = " << p.T;
-      EXPECT_LT(lead, 0.4) << "T = " << p.T;
+      const double rel = f.at(p.T - delay) / p.Z - 1.0;
+      sum2 += rel * rel;
+      ++n;
+      std::cout << "[dam break " << label << "] T = " << p.T << ": Z exp " << p.Z << ", sim at T - "
+                << delay << " " << f.at(p.T - delay) << " (" << 100 * rel << " %)\n";
+      EXPECT_NEAR(rel, 0.0, tolerance) << "T = " << p.T << ", gate delay " << delay;
     }
   }
-  // Late in the run (T = 2.95, Z = 3.73) the start-up delay of the experiment matters least.
-  EXPECT_NEAR(f.at(2.950) / 3.728, 1.0, 0.08);
-  std::cout << "[dam break " << label << "] time lead in [" << min_lead << ", " << max_lead
-            << "], arrival at the far wall t = " << f.arrival_time << " s\n";
-  EXPECT_GE(f.arrival_time, 0.30);
-  EXPECT_LE(f.arrival_time, 0.40);
+  const double arrival_T = f.arrival_time * std::sqrt(2.0 * kG / kA);
+  std::cout << "[dam break " << label << "] gate delay " << delay << " ("
+            << 1e3 * delay / std::sqrt(2.0 * kG / kA) << " ms here), RMS "
+            << 100 * std::sqrt(sum2 / n) << " %, arrival at the far wall t = " << f.arrival_time
+            << " s, T + delay = " << arrival_T + delay << "\n";
+  EXPECT_GT(delay, 0.0) << "the experiment starts late, not early";
+  EXPECT_LT(delay, 0.4);
+  EXPECT_GT(f.arrival_time, 0.0) << "the front never reached the far wall";
+  EXPECT_NEAR(arrival_T + delay, 3.225, 0.1) << "arrival at the far wall";
+  return delay;
 }
 
 TEST(DamBreak2D, FrontAgainstMartinMoyce) {
   const Front coarse = run_dam_break({});
   ASSERT_GT(coarse.T.size(), 400u);
   EXPECT_NEAR(coarse.Z.front(), 1.0, 1e-9);
-  compare_with_experiment(coarse, "l0=0.025");
+  compare_with_experiment(coarse, "l0=0.025", 0.07);
 }
 
-TEST(DamBreak2D, FinerRunAgreesAndAlsoLeadsTheExperiment) {
+TEST(DamBreak2D, FinerRunAgreesWithTheSameGateDelay) {
   const Front coarse = run_dam_break({});
   const Front fine = run_dam_break({"spacing=0.0125", "time_step={mode: fixed, dt: 0.0005}"});
-  compare_with_experiment(fine, "l0=0.0125");
+  ASSERT_GT(coarse.T.size(), 400u);
+  ASSERT_GT(fine.T.size(), 800u);
+  const double delay_coarse = fitted_gate_delay(coarse);
+  const double delay_fine = compare_with_experiment(fine, "l0=0.0125", 0.05);
+  EXPECT_NEAR(delay_fine, delay_coarse, 0.05) << "the gate delay belongs to the experiment";
   for (double T = 0.5; T <= 2.95; T += 0.25) {
     EXPECT_NEAR(fine.at(T) / coarse.at(T), 1.0, 0.07) << "T = " << T;
   }
