@@ -13,8 +13,8 @@
 // time, while the simulation starts at once (and on a slip floor). So the comparison fits one
 // number, the experiment's gate delay dT (the simulated Z at T - dT against the measured Z at T,
 // least squares over all nine points), and then asks every point to agree.
-//  - The delay must be positive and below 0.4 (45 ms at this column, 10-15 ms at Martin & Moyce's
-//    columns of 1.1 and 2.25 in), and the same at both resolutions within 0.05: it belongs to the
+//  - The delay must be positive and below 0.4 (45 ms at this column, 15-22 ms at Martin & Moyce's
+//    columns of 1.125 and 2.25 in), and the same at both resolutions within 0.05: it belongs to the
 //    experiment, not to the grid. Measured: 0.234 (l0 = 0.025 m) and 0.260 (l0 = 0.0125 m).
 //  - Error budget of each point after the shift: the digitised figure and the experiment's own
 //    scatter, 2.5 % (the two column sizes differ by 2.1-2.3 % at the same T); the resolution,
