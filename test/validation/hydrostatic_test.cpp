@@ -1,5 +1,6 @@
 // Hydrostatic tank (config/scenes/hydrostatic_2d.yaml): water 0.5 m deep at rest in a 0.5 m wide
-// tank. The independent answer is hydrostatics, p(depth h) = rho g h, and dp/dy = -rho g.
+// tank. The independent answer is hydrostatics, p(depth h) = rho g h, and dp/dy = -rho g. The 3D
+// tank is the second test, below.
 //
 // Why time averages, and why these tolerances (all measured on this engine, l0 = 0.025 m,
 // dt = 1 ms, standard MPS: density source term, relaxation 0.2, minimum-pressure gradient):
@@ -9,17 +10,17 @@
 //    energy ~ 1 % of the potential-energy scale) and the free surface rises by up to ~l0 as the
 //    packing loosens. So the pressure is averaged over a window after that transient,
 //    0.5 s <= t <= 2 s (1500 steps).
-//  - Measured time averages over that window: depth 0.25 m: 2463 Pa (+0.43 %), depth 0.40 m:
-//    3963 Pa (+1.0 %). The run is deterministic (the same to the last digit with 1 or 2 threads),
+//  - Measured time averages over that window: depth 0.25 m: 2476 Pa (+0.95 %), depth 0.40 m:
+//    3966 Pa (+1.1 %). The run is deterministic (the same to the last digit with 1 or 2 threads),
 //    but any change to the engine gives another realisation of the noise: the statistical
 //    uncertainty of the average, from the scatter of 0.1 s block means (std 92-126 Pa over 15
-//    blocks), is 1.0-1.3 % (1 sigma; an earlier engine version gave +1.07 % and +0.98 %). The
+//    blocks), is 1.0-1.3 % (1 sigma). The
 //    window 1-3 s gives +2.3 % and +2.1 %, because the loosened packing raises the mean surface.
 //    Tolerance 5 %: ~4 sigma of the noise of the average, and above the slow drift.
 //  - The vertical pressure gradient, least-squares fitted over the interior fluid particles of
 //    each step and time-averaged, is a second check that does not depend on where exactly the
 //    free surface is (MPS puts p = 0 on the top particle row, l0/2 below the water's top):
-//    measured -9859 Pa/m (+0.50 %) for this window, -0.9 % for 0.3-1 s and +1.4 % for 1-3 s.
+//    measured -9871 Pa/m (+0.63 %) for this window, -0.9 % for 0.3-1 s and +1.4 % for 1-3 s.
 //    Tolerance 3 %.
 #include <gtest/gtest.h>
 
@@ -41,11 +42,29 @@ constexpr double kWaterHeight = 0.5;  // water body: box [0, 0.5] x [0, 0.5]
 constexpr double kWindowStart = 0.5;  // s, after the lattice rearrangement
 constexpr double kDuration = 2.0;     // s
 
+// The index of a probe column (probe_columns().size() if the scene has none of that name).
 std::size_t column(const SimulationRun& run, const std::string& name) {
   const auto& c = run.probe_columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  EXPECT_NE(it, c.end()) << "no probe column " << name;
-  return static_cast<std::size_t>(it - c.begin());
+  return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
+}
+
+// Least-squares slope dp/dz of the interior fluid particles (not on the free surface) with
+// height z (axis `up`) in [lo, hi].
+double pressure_slope(const World& w, int up, double lo, double hi) {
+  const auto& p = w.particles;
+  double sz = 0, sp = 0, szz = 0, szp = 0;
+  int m = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::Fluid || p.on_surface[i]) continue;
+    const double z = p.position[i][up];
+    if (z < lo || z > hi) continue;
+    sz += z;
+    sp += p.pressure[i];
+    szz += z * z;
+    szp += z * p.pressure[i];
+    ++m;
+  }
+  return m > 10 ? (m * szp - sz * sp) / (m * szz - sz * sz) : std::nan("");
 }
 
 TEST(HydrostaticTank2D, TimeAveragedPressureIsRhoGH) {
@@ -65,21 +84,9 @@ TEST(HydrostaticTank2D, TimeAveragedPressureIsRhoGH) {
   int slope_samples = 0;
   const RunSummary s = run.run([&](const StepReport&) {
     if (w.time < kWindowStart - 1e-12) return true;
-    const auto& p = w.particles;
-    double sy = 0, sp = 0, syy = 0, syp = 0;
-    int m = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] != ParticleKind::Fluid || p.on_surface[i]) continue;
-      const double y = p.position[i].y();
-      if (y < 0.05 || y > 0.40) continue;
-      sy += y;
-      sp += p.pressure[i];
-      syy += y * y;
-      syp += y * p.pressure[i];
-      ++m;
-    }
-    if (m > 10) {
-      slope_sum += (m * syp - sy * sp) / (m * syy - sy * sy);
+    const double slope = pressure_slope(w, 1, 0.05, 0.40);
+    if (std::isfinite(slope)) {
+      slope_sum += slope;
       ++slope_samples;
     }
     return true;
@@ -97,6 +104,7 @@ TEST(HydrostaticTank2D, TimeAveragedPressureIsRhoGH) {
   const Gauge gauges[] = {{"p_depth_0.25", 0.25, 0.05}, {"p_depth_0.40", 0.10, 0.05}};
   for (const auto& g : gauges) {
     const std::size_t k = column(run, g.column);
+    ASSERT_LT(k, run.probe_columns().size()) << "no probe column " << g.column;
     double sum = 0.0, lo = 1e300, hi = -1e300;
     int n = 0;
     for (const auto& row : run.probe_rows()) {
@@ -120,6 +128,57 @@ TEST(HydrostaticTank2D, TimeAveragedPressureIsRhoGH) {
   std::cout << "[hydrostatic] dp/dy " << slope << " Pa/m, exact " << -kRho * kG << " Pa/m, error "
             << 100.0 * (-slope / (kRho * kG) - 1.0) << " %\n";
   EXPECT_NEAR(-slope / (kRho * kG), 1.0, 0.03);
+}
+
+// The 3D tank (config/scenes/hydrostatic_3d.yaml: water 0.3 m deep in a 0.3 m x 0.3 m tank) at
+// two coarse spacings, l0 = 0.05 and 0.0375 m (6 and 8 particle layers deep; dt scaled with l0),
+// the pressure_at probes at depths 0.15 and 0.25 m time-averaged over 0.3-1 s against rho g h.
+// Error budget: MPS puts p = 0 on the centres of the surface particles, l0/2 below the water's
+// top, so the depth a probe feels is short by up to l0/2: a relative error of up to l0 / (2 h)
+// (17 % and 10 % at l0 = 0.05 m, 12.5 % and 7.5 % at 0.0375 m), plus 2 % for the noise of the
+// time average (1-1.3 % at one sigma in the 2D tank). The error is first order in l0, so the finer
+// spacing must be closer (the mean error over both depths). Measured: -8.9 % and -6.0 % at
+// l0 = 0.05 m, -6.7 % and -3.9 % at 0.0375 m (and -3.0 %, -1.9 % at the scene's 0.025 m over
+// 0.5-1 s, a run too long for the default tests: 40 s of one core).
+TEST(HydrostaticTank3D, TimeAveragedPressureIsRhoGHToHalfASpacing) {
+  const auto registry = EffectRegistry::builtin();
+  const double depths[] = {0.15, 0.25};
+  const char* columns[] = {"p_depth_0.15", "p_depth_0.25"};
+  double mean_error[2] = {0.0, 0.0};
+  const double spacings[] = {0.05, 0.0375};
+  for (int r = 0; r < 2; ++r) {
+    const double l0 = spacings[r];
+    Scene scene =
+        load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/hydrostatic_3d.yaml", registry,
+                   {"output.probe_every=1", "spacing=" + std::to_string(l0),
+                    "time_step={mode: fixed, dt: " + std::to_string(l0 / 25.0) + "}"});
+    RunOptions options;
+    options.duration = 1.0;
+    SimulationRun run(scene, options);
+    const RunSummary s = run.run();
+    ASSERT_TRUE(s.completed) << s.failure;
+    for (int g = 0; g < 2; ++g) {
+      const std::size_t k = column(run, columns[g]);
+      ASSERT_LT(k, run.probe_columns().size()) << "no probe column " << columns[g];
+      double sum = 0.0;
+      int n = 0;
+      for (const auto& row : run.probe_rows()) {
+        if (row[0] < 0.3 - 1e-12) continue;
+        ASSERT_TRUE(std::isfinite(row[k]));
+        sum += row[k];
+        ++n;
+      }
+      ASSERT_GT(n, 300);
+      const double exact = kRho * kG * depths[g];
+      const double error = sum / n / exact - 1.0;
+      mean_error[r] += 0.5 * std::abs(error);
+      std::cout << "[hydrostatic 3D] l0 = " << l0 << " m, depth " << depths[g] << " m: mean "
+                << sum / n << " Pa, exact " << exact << " Pa, error " << 100.0 * error << " %\n";
+      EXPECT_LT(std::abs(error), l0 / (2.0 * depths[g]) + 0.02)
+          << "l0 = " << l0 << ", depth " << depths[g];
+    }
+  }
+  EXPECT_LT(mean_error[1], mean_error[0]) << "the error shrinks with the spacing";
 }
 
 }  // namespace
