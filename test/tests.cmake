@@ -83,12 +83,24 @@ mps_add_test(validation_viscoelastic_shear_wave validation test/validation/visco
 mps_add_test(validation_laplace_pressure validation test/validation/laplace_pressure_test.cpp TIMEOUT 300)
 mps_add_test(validation_inflow_outflow validation test/validation/inflow_outflow_test.cpp TIMEOUT 300)
 mps_add_test(validation_vessel_bleeding validation test/validation/vessel_bleeding_test.cpp TIMEOUT 120)
+mps_add_test(validation_vessel_lumen validation test/validation/vessel_lumen_test.cpp TIMEOUT 120)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
-foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding unit_contact unit_rupture unit_bleeding)
+foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding validation_vessel_lumen
+    unit_contact unit_rupture unit_bleeding)
   if(TARGET ${t})
     set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()
 endforeach()
+
+# ---- limits (label "limits"): physics the engine does not meet today, run on demand
+# (scripts/run_tests.sh leaves the labels "limits" and "long" out unless given arguments;
+# `ctest -L limits`). Each test says what it measures and what it should be.
+if(TARGET validation_vessel_lumen)
+  add_test(NAME limits_vessel_tube_squeeze COMMAND validation_vessel_lumen
+    --gtest_filter=VesselLumen3D.DISABLED_SqueezedTubeKeepsItsBlood --gtest_also_run_disabled_tests)
+  set_tests_properties(limits_vessel_tube_squeeze PROPERTIES LABELS "limits" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
 
 # ---- stability: the hard-case suite -------------------------------------------------------------
 mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp TIMEOUT 600)

@@ -1,7 +1,8 @@
 // Hard cases of the vessel, on its 2D cross-section
 // config/scenes/vessel_section_2d.yaml (a blood-filled elastic ring between a support and a jaw):
 //  - a jab: the jaw hits the ring at 1 m/s;
-//  - a crush: the jaw presses the ring flat against the support (the gap closes to 2 l0);
+//  - a crush: the jaw presses the empty ring flat against the support (the gap closes to 2 l0),
+//    and the blood-filled ring 7 mm deep (flat it cannot go: the blood keeps its area);
 //  - a stiff wall: E = 1 MPa (the top of arterial stiffness), squeezed as in the scene;
 //  - a fast release: squeezed, then the jaw pulled away at 1 m/s (the wall springs back and the
 //    squeezed blood expands: the wall is in tension).
@@ -83,13 +84,32 @@ TEST(VesselHardCases, JabAtOneMetrePerSecond) {
   EXPECT_GT(o.peak_force, 1.0);
 }
 
-TEST(VesselHardCases, CrushFlatAgainstTheSupport) {
-  // The jaw comes down to 2 l0 above the support: the ring (20 mm) is crushed to a 2 mm gap.
+TEST(VesselHardCases, CrushEmptyRingFlatAgainstTheSupport) {
+  // The empty ring (no blood: bodies[1].active=false), the jaw down to 2 l0 above the support:
+  // the ring (20 mm) is crushed to a 2 mm gap.
   const Outcome o = run({"tools[1].trajectory=[{t: 0.1, position: [0.0, -0.0085]}, "
                          "{t: 0.12, position: [0.0, -0.0085]}]",
                          "bodies[1].active=false"},
                         0.12);
   expect_healthy(o, 2.0);
+  EXPECT_GT(o.peak_force, 1.0);
+}
+
+TEST(VesselHardCases, CrushBloodFilledRingSevenMillimetres) {
+  // The blood-filled ring (the scene as it is) crushed 7 mm of its 20 mm in 0.1 s and held: the
+  // incompressible blood keeps its area, so the wall must stretch (about 25 % around the lumen for
+  // this flattening) and the blood's pressure rises to about 16 kPa. Flat, like the empty ring, it
+  // cannot go: its 154 mm^2 of blood would need the lumen 77 mm long between the tools, and from a
+  // 10 mm crush on the blood is forced through the wall (bleeding from an intact ring) and the run
+  // fails (measured: SimulationFailure at t = 0.1 s for 10 mm, 0.068 s for 15.5 mm). Whether
+  // blood stays inside through this crush is validation_vessel_lumen's.
+  // Speed bound: not the jaw's 0.07 m/s but the speed the blood's pressure can drive through a
+  // closing gap, Bernoulli's sqrt(2 p / rho) = 5.5 m/s at 16 kPa; bound that of 20 kPa, 6.2 m/s
+  // (measured 4.9 m/s at the end).
+  const Outcome o = run({"tools[1].trajectory=[{t: 0.1, position: [0.0, 0.0035]}, "
+                         "{t: 0.12, position: [0.0, 0.0035]}]"},
+                        0.12);
+  expect_healthy(o, std::sqrt(2.0 * 20e3 / 1050.0));
   EXPECT_GT(o.peak_force, 1.0);
 }
 
