@@ -1,13 +1,24 @@
 // Two-way fluid-solid coupling: a closed elastic ring (a vessel's cross-section, plane strain,
-// config/scenes/vessel_section_2d.yaml) lying on a support tool is squeezed by a jaw tool, once
-// filled with blood and once empty.
-//  - Filled, the blood's pressure rises as the jaw squeezes: the incompressible blood keeps the
-//    enclosed area, so the ring cannot flatten without stretching its wall; the wall passes the
-//    tools' push to the blood (wall moves blood) and the blood's pressure pushes the wall back.
-//  - The jaw therefore meets a much stiffer ring than the empty one: at the same squeeze its
-//    force is larger. The independent answer here is the empty ring (same wall, same motion).
-// MPS pressure is noisy step to step (contact and wall motion excite it), so forces and pressure
-// are compared as means over windows of the run (20 ms, about 60 steps each).
+// config/scenes/vessel_section_2d.yaml: 20 mm across, 3 mm wall, blood inside, no gravity) lying
+// on a support tool is squeezed 3 mm by a jaw tool in 0.1 s and held, once filled with blood and
+// once empty. Forces and pressures are means over windows of 20 ms (about 60 steps: MPS pressure
+// and contact forces are noisy step to step): [0.06, 0.08), [0.08, 0.10) s (the squeeze) and
+// [0.10, 0.12) s (the hold). Independent answers, from statics:
+//  - Newton's third law on the ring and its blood: with no gravity and the ring nearly at rest in
+//    the hold, the support pushes up what the jaw pushes down, F_support = -F_jaw. Budget: the
+//    ring's and blood's momentum change (0.34 kg/m decelerating by ~0.75 m/s^2 as the jaw stops:
+//    2 % of the force) and the noise of a 20 ms mean of contact and pressure forces (5-8 % between
+//    windows); tolerance 10 %. Measured in the hold: 7 % (filled), 3 % (empty).
+//  - Hydrostatics without gravity: in the hold the blood is at rest, so its pressure is uniform;
+//    the mean pressures of the lumen's upper and lower halves agree within the noise of their
+//    20 ms means, 5 % (measured 0.1 %; 2 % in the second window).
+//  - The blood carries the difference: cut the filled ring through its centre; the jaw's force
+//    balances the blood's pressure on the cut, p w (w the lumen's width there, at most 16 mm once
+//    squeezed: 14 mm and the bulge), plus the wall's own vertical force across the cut. The blood's
+//    pressure stretches the ring's sides in hoop tension, so the wall carries no more than in the
+//    empty ring, and p w >= F_filled - F_empty: p >= (F_filled - F_empty) / 16 mm. Measured
+//    1.9 kPa in the hold against the bound's 0.6 kPa; the filled ring pushes back 2.8 times as
+//    hard as the empty one (window means 2.3-3.2 in runs that differ only by rounding).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -22,66 +33,82 @@ namespace {
 const std::string kScene = std::string(MPS_SOURCE_DIR) + "/config/scenes/vessel_section_2d.yaml";
 
 struct Window {
-  double force = 0.0, pressure = 0.0;
+  double force = 0.0, support = 0.0;                // y forces on the jaw and the support, N/m
+  double pressure = 0.0, upper = 0.0, lower = 0.0;  // blood: mean, upper and lower half, Pa
   int steps = 0;
 };
 
-// Means of the jaw's vertical force and of the blood's mean pressure over [0.06, 0.08), [0.08,
-// 0.10) and [0.10, 0.12) s.
+// Means over [0.06, 0.08), [0.08, 0.10) and [0.10, 0.12) s.
 std::vector<Window> squeeze(bool filled) {
   std::vector<std::string> sets;
   if (!filled) sets.push_back("bodies[1].active=false");
   mps::Scene scene = mps::load_scene(kScene, mps::EffectRegistry::builtin(), sets);
   mps::World& w = *scene.world;
   const int jaw = w.tools.find("jaw");
+  const int support = w.tools.find("support");
   std::vector<Window> windows(3);
   while (w.time < 0.12 - 1e-9) {
     scene.stepper->step();
     const int k = static_cast<int>((w.time - 0.06) / 0.02);
     if (w.time < 0.06 || k > 2) continue;
-    double p = 0.0;
-    int n = 0;
+    double p = 0.0, upper = 0.0, lower = 0.0;
+    int n = 0, n_upper = 0;
     for (std::size_t i = 0; i < w.particles.size(); ++i) {
       if (w.particles.kind[i] != mps::ParticleKind::Fluid) continue;
-      p += w.particles.pressure[i];
+      const double pi = w.particles.pressure[i];
+      p += pi;
       ++n;
+      if (w.particles.position[i].y() > 0.0) {
+        upper += pi;
+        ++n_upper;
+      } else {
+        lower += pi;
+      }
     }
     windows[k].force += w.tools.tool(jaw).wrench.force.y();
+    windows[k].support += w.tools.tool(support).wrench.force.y();
     windows[k].pressure += n > 0 ? p / n : 0.0;
+    windows[k].upper += n_upper > 0 ? upper / n_upper : 0.0;
+    windows[k].lower += n > n_upper ? lower / (n - n_upper) : 0.0;
     ++windows[k].steps;
   }
   for (auto& win : windows) {
-    win.force /= win.steps;
-    win.pressure /= win.steps;
+    for (double* x : {&win.force, &win.support, &win.pressure, &win.upper, &win.lower}) {
+      *x /= win.steps;
+    }
   }
   return windows;
 }
 
-TEST(FilledRing, BloodPressureRisesAndPushesBackHarderThanEmpty) {
+TEST(FilledRing, StaticsOfTheSqueezedRingAndItsBlood) {
   const auto filled = squeeze(true);
   const auto empty = squeeze(false);
   for (std::size_t k = 0; k < filled.size(); ++k) {
-    std::printf("window %zu: jaw force filled %.3g N/m, empty %.3g N/m; blood pressure %.4g Pa\n",
-                k, filled[k].force, empty[k].force, filled[k].pressure);
+    std::printf(
+        "window %zu: jaw force filled %.3g N/m (support %.3g), empty %.3g N/m (support "
+        "%.3g); blood pressure %.4g Pa (upper half %.4g, lower %.4g)\n",
+        k, filled[k].force, filled[k].support, empty[k].force, empty[k].support, filled[k].pressure,
+        filled[k].upper, filled[k].lower);
   }
-  // The jaw is pushed up (positive y) by the ring in both cases, harder each window, and filled
-  // more than twice as hard as empty (measured ratios 2.8, 2.3 and 2.5).
-  for (std::size_t k = 0; k < filled.size(); ++k) {
-    EXPECT_GT(empty[k].force, 0.0);
-    EXPECT_GT(filled[k].force, 2.0 * empty[k].force) << "window " << k;
+  ASSERT_EQ(filled.size(), 3u);
+  const Window& hold = filled[2];
+  const Window& hold_empty = empty[2];
+  // The jaw is pushed up (positive y), the support down.
+  ASSERT_GT(hold.force, 0.0);
+  ASSERT_GT(hold_empty.force, 0.0);
+  EXPECT_NEAR(hold.support, -hold.force, 0.10 * hold.force) << "Newton's third law, filled";
+  EXPECT_NEAR(hold_empty.support, -hold_empty.force, 0.10 * hold_empty.force)
+      << "Newton's third law, empty";
+  for (std::size_t k = 1; k < 3; ++k) {
+    EXPECT_NEAR(filled[k].upper, filled[k].lower, 0.05 * filled[k].pressure)
+        << "uniform blood pressure, window " << k;
   }
-  EXPECT_GT(filled[2].force, filled[0].force);
-  EXPECT_GT(empty[2].force, empty[0].force);
-  // The pressure rises as the squeeze deepens, to the order of the jaw's push over its contact
-  // width (a few N/m over about 1 cm: hundreds of Pa), and stays up while the jaw holds (it stops
-  // at 0.1 s: the last window is the hold, where the pressure neither rises nor relaxes away).
-  // Measured 0.4-0.6, 2.0-2.2 and 1.9-2.3 kPa in runs that differ only by rounding (summation
-  // order of the bond and neighbour loops); the window means carry that much noise.
-  EXPECT_GT(filled[0].pressure, 0.0);
+  const double lumen_width = 0.016;  // m, the widest the squeezed lumen gets at its centre
+  EXPECT_GT(hold.pressure, (hold.force - hold_empty.force) / lumen_width)
+      << "the blood carries the filled ring's extra force";
+  EXPECT_GT(hold.force, hold_empty.force) << "the blood stiffens the ring";
+  // The squeeze raises the blood's pressure: the first window is early in the squeeze.
   EXPECT_GT(filled[1].pressure, filled[0].pressure);
-  EXPECT_GT(filled[2].pressure, 0.7 * filled[1].pressure);
-  EXPECT_GT(filled[2].pressure, 1.3 * filled[0].pressure);
-  EXPECT_GT(filled[2].pressure, 100.0);
 }
 
 }  // namespace
