@@ -19,15 +19,17 @@
 //    t = 0.3 s for l0 = h/10 (3.1 % at h/5, 0.45 % at h/20 and t = 0.5 s): the no-slip plane sits
 //    within 0.03 l0 of y = +-h. Tolerances 1.5 % and 3 %.
 //  - no_slip: wall_velocity (wall and dummy particles simply carry the wall velocity 0, as in
-//    Koshizuka's sample code): the no-slip condition then acts about 0.7 l0 outside the fluid's
-//    edge (fitted effective half-width h + 0.689 l0 at l0 = h/10, h + 0.718 l0 at h/5,
-//    h + 0.672 l0 at h/20), a slip velocity ~ u_max * 2 * 0.69 l0 / h, first order in l0: the
-//    largest error is 6.2 % of u_max at t = 0.02 s and 14.6 % at t = 0.3 s (30.4 % at h/5;
-//    7.1 % at h/20, t = 0.5 s). Tolerances 9 % and 17 % (= 2 * 0.85 l0 / h). Against the same
-//    analytic answers with the wall moved to h + 0.69 l0 the whole history agrees to 0.27 % and
-//    0.36 %:
-//    the dynamics (nu, the start-up time scale) are right, the error is the wall position
-//    (tolerance 1.5 %).
+//    Koshizuka's sample code): the no-slip condition then acts outside the fluid's edge, a slip
+//    velocity ~ u_max * 2 delta / h, first order in l0: the largest error against the walls at
+//    +-h is 6.2 % of u_max at t = 0.02 s and 14.6 % at t = 0.3 s (30.4 % at h/5). Tolerances 9 %
+//    and 17 % (= 2 * 0.85 l0 / h). The test finds where the no-slip plane sits: it fits the
+//    effective half-width h + delta to the steady profile alone (least squares with the known
+//    curvature g / (2 nu)) and then predicts the start-up at t = 0.02 s with the series at that
+//    width: a prediction of the dynamics (nu, the start-up time scale), not a fit. Tolerance 1.5 %
+//    (measured 0.33 %). The plane must lie beyond the first wall layer (h + l0/2: the zero velocity
+//    starts there, and the layers further out only pull it outward) and before the second
+//    (h + 1.5 l0), and as an offset in l0 it is the same at h/5 and h/10 within 10 % (a first-order
+//    wall error scales with l0). Measured: delta = 0.682 l0 (h/10) and 0.683 l0 (h/5).
 //  - Convergence: the steady error at l0 = h/5 over the error at h/10 is 2.08 for wall_velocity
 //    (first order; tolerance 1.6 - 2.6) and 2.64 for mirror (at least first order; > 1.6).
 //  - The lattice stays aligned: |v_y| is 0 to round-off (bound 1e-3 u_max).
@@ -50,8 +52,6 @@ constexpr double kH = 0.01;                           // half-width, m
 constexpr double kNu = 1e-3;                          // m^2/s
 constexpr double kUmax = 0.02;                        // m/s
 constexpr double kG = kUmax * 2.0 * kNu / (kH * kH);  // 0.4 m/s^2
-// Effective no-slip position beyond y = +-h with no_slip: wall_velocity, in l0 (measured).
-constexpr double kWallOffset = 0.69;
 
 // Start-up Poiseuille flow between walls at +-half_width.
 double analytic(double y, double t, double half_width) {
@@ -134,6 +134,16 @@ double max_error(const Profile& prof, double half_width) {
   return e / kUmax;
 }
 
+// The half-width H of the steady parabola u = g (H^2 - y^2) / (2 nu) that fits the rows best
+// (least squares in H^2, the curvature g / (2 nu) known).
+double fitted_half_width(const Profile& prof) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < prof.y.size(); ++k) {
+    sum += prof.y[k] * prof.y[k] + 2.0 * kNu * prof.u[k] / kG;
+  }
+  return std::sqrt(sum / prof.y.size());
+}
+
 // Least-squares fit u = A - c y^2; returns c / (g / (2 nu)).
 double curvature_ratio(const Profile& prof) {
   double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
@@ -175,11 +185,12 @@ ChannelRun run_channel(int rows_per_half_width, const std::string& no_slip) {
   return r;
 }
 
-// The l0 = h/10 runs, shared by the tests.
-const ChannelRun& standard_run(const std::string& no_slip) {
-  static std::map<std::string, ChannelRun> runs;
-  auto it = runs.find(no_slip);
-  if (it == runs.end()) it = runs.emplace(no_slip, run_channel(10, no_slip)).first;
+// The runs at l0 = h / rows (rows 10: the standard one; 5: the coarse one), shared by the tests.
+const ChannelRun& shared_run(const std::string& no_slip, int rows = 10) {
+  static std::map<std::pair<std::string, int>, ChannelRun> runs;
+  auto it = runs.find({no_slip, rows});
+  if (it == runs.end())
+    it = runs.emplace(std::make_pair(no_slip, rows), run_channel(rows, no_slip)).first;
   return it->second;
 }
 
@@ -193,7 +204,7 @@ void expect_one_dimensional(const ChannelRun& r) {
 }
 
 TEST(Poiseuille2D, MirroredNoSlipMatchesStartUpSeriesAndParabola) {
-  const ChannelRun& r = standard_run("mirror");
+  const ChannelRun& r = shared_run("mirror");
   ASSERT_EQ(r.steady.y.size(), 20u);
   const double e_transient = max_error(r.transient, kH);
   const double e_steady = max_error(r.steady, kH);
@@ -207,32 +218,41 @@ TEST(Poiseuille2D, MirroredNoSlipMatchesStartUpSeriesAndParabola) {
   expect_one_dimensional(r);
 }
 
-TEST(Poiseuille2D, WallVelocityNoSlipActsAboutHalfALayerOut) {
+TEST(Poiseuille2D, WallVelocityNoSlipActsBeyondTheFirstWallLayer) {
   const double l0 = kH / 10;
-  const ChannelRun& r = standard_run("wall_velocity");
+  const ChannelRun& r = shared_run("wall_velocity");
   ASSERT_EQ(r.steady.y.size(), 20u);
   const double e_transient = max_error(r.transient, kH);
   const double e_steady = max_error(r.steady, kH);
-  const double e_transient_eff = max_error(r.transient, kH + kWallOffset * l0);
-  const double e_steady_eff = max_error(r.steady, kH + kWallOffset * l0);
+  // Where the no-slip plane sits, from the steady profile alone; then the start-up predicted.
+  const double width = fitted_half_width(r.steady);
+  const double offset = (width - kH) / l0;
+  const double e_transient_eff = max_error(r.transient, width);
+  const double e_steady_eff = max_error(r.steady, width);
+  const ChannelRun& coarse = shared_run("wall_velocity", 5);
+  ASSERT_EQ(coarse.steady.y.size(), 10u);
+  const double offset_coarse = (fitted_half_width(coarse.steady) - kH) / (kH / 5);
   const double curvature = curvature_ratio(r.steady);
   std::cout << "[poiseuille wall_velocity] l0 = h/10: max error / u_max at t = " << r.transient.time
             << " s: " << 100 * e_transient << " %, steady (t = " << r.steady.time
-            << " s): " << 100 * e_steady << " %; with the wall at h + " << kWallOffset
-            << " l0: " << 100 * e_transient_eff << " %, " << 100 * e_steady_eff
-            << " %; curvature ratio " << curvature << "\n";
+            << " s): " << 100 * e_steady << " %; no-slip plane fitted to the steady profile at h + "
+            << offset << " l0 (h/5: " << offset_coarse
+            << " l0); the start-up predicted with it: " << 100 * e_transient_eff << " % (steady "
+            << 100 * e_steady_eff << " %); curvature ratio " << curvature << "\n";
   EXPECT_LT(e_transient, 0.09);
   EXPECT_LT(e_steady, 0.17);
-  EXPECT_LT(e_transient_eff, 0.015);
-  EXPECT_LT(e_steady_eff, 0.015);
+  EXPECT_GT(offset, 0.5) << "inside the first wall layer";
+  EXPECT_LT(offset, 1.5) << "beyond the second wall layer";
+  EXPECT_NEAR(offset_coarse / offset, 1.0, 0.10) << "the offset scales with l0";
+  EXPECT_LT(e_transient_eff, 0.015) << "the start-up with the fitted wall";
   EXPECT_NEAR(curvature, 1.0, 0.015);
   expect_one_dimensional(r);
 }
 
 TEST(Poiseuille2D, WallErrorShrinksWithSpacing) {
   for (const std::string no_slip : {"mirror", "wall_velocity"}) {
-    const double coarse = max_error(run_channel(5, no_slip).steady, kH);
-    const double fine = max_error(standard_run(no_slip).steady, kH);
+    const double coarse = max_error(shared_run(no_slip, 5).steady, kH);
+    const double fine = max_error(shared_run(no_slip).steady, kH);
     std::cout << "[poiseuille " << no_slip
               << "] steady max error / u_max: l0 = h/5: " << 100 * coarse
               << " %, l0 = h/10: " << 100 * fine << " %, ratio " << coarse / fine << "\n";
