@@ -1,16 +1,16 @@
 #!/usr/bin/python3
 """The cut vessel section's bleeding at three squeeze depths, as docs/vessel_bleeding.csv.
 
-    /usr/bin/python3 scripts/bleeding_table.py      # about 10 s; needs the test built:
+    /usr/bin/python3 scripts/bleeding_table.py      # about 20 s; needs the test built:
                                                     # scripts/build.sh validation_vessel_bleeding
 
 Runs the test validation_vessel_bleeding (config/scenes/vessel_cut_2d.yaml squeezed 1, 2.5 and
-4 mm and cut at t = 0.05 s, and the 4 mm squeeze without the cut) on one thread, as CTest does,
-reads the values it prints, writes docs/vessel_bleeding.csv:
+4 mm and cut at t = 0.045, 0.05 and 0.055 s, and the 4 mm squeeze without the cut) on one thread,
+as CTest does, reads the values it prints, writes docs/vessel_bleeding.csv:
   case, squeeze_mm, pressure_pa (the blood's mean pressure over the 10 ms before the cut),
-  leak_rate_m2_s and particles (the leak rate over the 20 ms after the cut, and the particles
-  that leaked in them), leaked_m2 and bleeding_events (without the cut: all that leaked over the
-  0.1 s run, and the bleeding events)
+  leak_rate_m2_s and particles (the leak rate over the 50 ms after the cut, and the particles
+  that leaked in them; means over the three cut times), leaked_m2 and bleeding_events (without
+  the cut: all that leaked over the 0.1 s run, and the bleeding events)
 and refreshes the table in docs/bleeding.md (scripts/docs_tables.py).
 """
 import csv
