@@ -193,6 +193,19 @@ add_test(NAME accuracy_quick
 set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
   ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# ---- fuzz corpora (label unit): every committed fuzz input through the fuzzer's own entry point,
+# built as a plain executable (fuzz/corpus_replay_main.cpp: no libFuzzer, no sanitizer). Seeds and
+# corpus both; a failure prints the input last.
+foreach(target scene_loader geometry_loader)
+  add_executable(${target}_corpus_replay fuzz/${target}_fuzzer.cpp fuzz/corpus_replay_main.cpp)
+  target_link_libraries(${target}_corpus_replay mps_core)
+  add_test(NAME fuzz_corpus_${target}
+    COMMAND ${target}_corpus_replay ${PROJECT_SOURCE_DIR}/test/fuzz/${target}
+            ${PROJECT_SOURCE_DIR}/test/fuzz/${target}_corpus)
+  set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS "unit" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1")
+endforeach()
+
 # ---- docs: every table of results in README.md and docs/*.md is what scripts/docs_tables.py makes
 # from its result file in docs/ (label unit: no simulation, a fraction of a second) -------------
 add_test(NAME docs_tables_fresh
