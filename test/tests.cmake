@@ -65,6 +65,7 @@ mps_add_test(unit_viscoelastic_velocity_gradient unit test/unit/viscoelastic_vel
 mps_add_test(unit_particle_shifting unit test/unit/particle_shifting_test.cpp TIMEOUT 60)
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)
+mps_add_test(unit_elastic_stress unit test/unit/elastic_stress_test.cpp TIMEOUT 60)
 mps_add_test(unit_bleeding unit test/unit/bleeding_test.cpp TIMEOUT 60)
 mps_add_test(unit_patient_geometry unit test/unit/patient_geometry_test.cpp TIMEOUT 60)
 if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifticlib
