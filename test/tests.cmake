@@ -187,12 +187,18 @@ foreach(t validation_hydrostatic_tank validation_poiseuille_series validation_da
   endif()
 endforeach()
 
-# ---- accuracy: the quick accuracy-versus-cost report still runs end to end (label accuracy) ----
+# ---- accuracy (label accuracy): the quick accuracy-versus-cost report runs end to end, and every
+# row's error is within the bound of its reference (scripts/check_accuracy.py states each budget)
 add_test(NAME accuracy_quick
   COMMAND mps_accuracy --quick --threads 1 --out ${CMAKE_BINARY_DIR}/accuracy
           --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
 set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
-  ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" FIXTURES_SETUP accuracy_report)
+add_test(NAME accuracy_quick_bounds
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_accuracy.py
+          ${CMAKE_BINARY_DIR}/accuracy/accuracy.csv)
+set_tests_properties(accuracy_quick_bounds PROPERTIES LABELS "accuracy" TIMEOUT 60
+  FIXTURES_REQUIRED accuracy_report)
 
 # ---- fuzz corpora (label unit): every committed fuzz input through the fuzzer's own entry point,
 # built as a plain executable (fuzz/corpus_replay_main.cpp: no libFuzzer, no sanitizer). Seeds and
