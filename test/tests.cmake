@@ -85,6 +85,8 @@ mps_add_test(validation_laplace_pressure validation test/validation/laplace_pres
 mps_add_test(validation_inflow_outflow validation test/validation/inflow_outflow_test.cpp TIMEOUT 300)
 mps_add_test(validation_vessel_bleeding validation test/validation/vessel_bleeding_test.cpp TIMEOUT 120)
 mps_add_test(validation_vessel_lumen validation test/validation/vessel_lumen_test.cpp TIMEOUT 120)
+mps_add_test(validation_spinnability_order validation test/validation/spinnability_order_test.cpp
+  TIMEOUT 900)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
 foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding validation_vessel_lumen
     unit_contact unit_rupture unit_bleeding)
@@ -101,6 +103,13 @@ if(TARGET validation_vessel_lumen)
     --gtest_filter=VesselLumen3D.DISABLED_SqueezedTubeKeepsItsBlood --gtest_also_run_disabled_tests)
   set_tests_properties(limits_vessel_tube_squeeze PROPERTIES LABELS "limits" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
+
+# ---- long (label "long"): validation runs of many minutes, out of the default run (`ctest -L long`)
+if(TARGET validation_spinnability_order)
+  add_test(NAME spinnability_order_seeds COMMAND validation_spinnability_order)
+  set_tests_properties(spinnability_order_seeds PROPERTIES LABELS "long" TIMEOUT 2400
+    ENVIRONMENT "MPS_SPINNABILITY_SEEDS=3")
 endif()
 
 # ---- stability: the hard-case suite -------------------------------------------------------------

@@ -185,9 +185,13 @@ void SimNode::warn(const std::string& what) {
 }
 
 void SimNode::on_pose(int tool, const geometry_msgs::PoseStampedConstPtr& msg) {
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_) {
-    warn("pose of tool " + session_->world().tools.tool(tool).name + " is in frame '" +
-         msg->header.frame_id + "', expected '" + world_frame_ + "': ignored");
+  // An empty frame_id says nothing about the frame: refused like a wrong one.
+  if (msg->header.frame_id != world_frame_) {
+    const std::string frame = msg->header.frame_id.empty()
+                                  ? "an empty frame_id"
+                                  : "frame '" + msg->header.frame_id + "'";
+    warn("pose on " + tools_[tool].pose_sub.getTopic() + " is in " + frame + ", expected '" +
+         world_frame_ + "': ignored");
     return;
   }
   accept_pose(tool, msg->header.stamp, msg->pose);

@@ -90,10 +90,17 @@ TEST_F(BadInput, NodeSurvivesAndSaysWhy) {
   EXPECT_TRUE(client_.wait_for_warning("out of order")) << last_warning();
   expect_alive("an out-of-order pose");
 
-  // A pose in another frame.
+  // A pose in another frame, and one with no frame at all: both refused, the warning naming the
+  // topic and the frame the node expects.
   client_.publish(0.14, kX, kY, "map");
-  EXPECT_TRUE(client_.wait_for_warning("in frame 'map'")) << last_warning();
+  EXPECT_TRUE(client_.wait_for_warning("in frame 'map', expected 'world'")) << last_warning();
+  EXPECT_NE(last_warning().find("tools/probe/pose"), std::string::npos) << last_warning();
   expect_alive("a pose in frame map");
+  client_.publish(0.14, kX, kY, "");
+  EXPECT_TRUE(client_.wait_for_warning("in an empty frame_id, expected 'world'"))
+      << last_warning();
+  EXPECT_NE(last_warning().find("tools/probe/pose"), std::string::npos) << last_warning();
+  expect_alive("a pose with an empty frame_id");
   good(0.14);
 
   // A teleport: 1 m away 1 ms later. The tool moves towards it at max_speed, not at 1000 m/s.
