@@ -169,6 +169,7 @@ mps_add_rostest(ros_lockstep_test test/ros/lockstep.test test/ros/lockstep_test.
 mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_sim_time_test test/ros/sim_time.test test/ros/sim_time_test.cpp TIMEOUT 180)
+mps_add_rostest(ros_tf_source_test test/ros/tf_source.test test/ros/tf_source_test.cpp TIMEOUT 180)
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
 # roscore; scene.launch's required `scene` arg may stay unset). USE_TEST_DEPENDENCIES: rosbag

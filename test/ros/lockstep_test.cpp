@@ -35,8 +35,8 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/sim/session.hpp"
 #include "node_client.hpp"
+#include "offline_press.hpp"
 
 namespace {
 
@@ -77,34 +77,6 @@ PressRun drive(NodeClient& client) {
   if (!client.statuses().empty()) run.final_sim_time = client.statuses().back().sim_time;
   run.samples = client.samples();
   return run;
-}
-
-// The engine alone (no ROS), fed the same poses at the sim times the node computes from their
-// stamps, (stamp - first stamp) in ROS's nanoseconds, and stepped to each as the node does.
-std::vector<Sample> offline_run() {
-  mps::Session session(std::string(MPS_SOURCE_DIR) + "/config/scenes/tool_press_2d.yaml",
-                       mps::LoadOptions{});
-  mps::World& w = session.world();
-  const int probe = w.tools.find("probe");
-  w.tools.clear_timeline(probe);
-  std::vector<Sample> out;
-  for (int k = 0; k < kPoses; ++k) {
-    const double t = k / kRate;
-    const double sim_t = (mps_test::stamp_at(t) - mps_test::stamp_at(0.0)).toSec();
-    mps::Pose pose;
-    pose.position = mps::Vec3(kX, mps_test::press_y(t), 0.0);
-    EXPECT_EQ(w.tools.add_pose(probe, std::max(sim_t, w.time + 1e-9), pose), "");
-    while (w.time < sim_t - 1e-9) {
-      session.advance_to(sim_t, 1);
-      Sample x;
-      x.t = w.time;
-      x.wrench.force.x = w.tools.tool(probe).wrench.force.x();
-      x.wrench.force.y = w.tools.tool(probe).wrench.force.y();
-      x.wrench.torque.z = w.tools.tool(probe).wrench.torque.z();
-      out.push_back(x);
-    }
-  }
-  return out;
 }
 
 // The standard error of the mean force y over [t0, t1], from the scatter of the means of blocks of
@@ -205,18 +177,7 @@ TEST_F(Lockstep, PressHoldRelease) {
 
 TEST_F(Lockstep, NodeWrenchesAreTheEngines) {
   ASSERT_FALSE(first_.samples.empty()) << "needs the run of PressHoldRelease";
-  const std::vector<Sample> offline = offline_run();
-  const auto& s = first_.samples;
-  ASSERT_EQ(offline.size(), s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    ASSERT_EQ(
-        (mps_test::stamp_at(0.0) + ros::Duration(offline[k].t) - mps_test::stamp_at(0.0)).toSec(),
-        s[k].t)
-        << "step " << k;
-    ASSERT_EQ(offline[k].wrench.force.x, s[k].wrench.force.x) << "t = " << s[k].t;
-    ASSERT_EQ(offline[k].wrench.force.y, s[k].wrench.force.y) << "t = " << s[k].t;
-    ASSERT_EQ(offline[k].wrench.torque.z, s[k].wrench.torque.z) << "t = " << s[k].t;
-  }
+  mps_test::expect_bit_identical(first_.samples, mps_test::offline_press(kPoses, kRate, kX));
 }
 
 TEST_F(Lockstep, ResetReplaysBitIdentically) {

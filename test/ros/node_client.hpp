@@ -59,13 +59,14 @@ class NodeClient {
     return cond();
   }
 
-  // Waits until the node subscribes to the poses, publishes wrenches to us and sends status.
-  bool connect(double timeout = 60.0) {
+  // Waits until the node subscribes to the poses (unless they come from tf), publishes wrenches
+  // to us and sends status.
+  bool connect(double timeout = 60.0, bool poses_on_topic = true) {
     statuses_.clear();
     return wait_for(
         [&] {
-          return pose_pub_.getNumSubscribers() > 0 && wrench_sub_.getNumPublishers() > 0 &&
-                 !statuses_.empty();
+          return (!poses_on_topic || pose_pub_.getNumSubscribers() > 0) &&
+                 wrench_sub_.getNumPublishers() > 0 && !statuses_.empty();
         },
         timeout);
   }
@@ -82,9 +83,11 @@ class NodeClient {
     publish(m);
   }
   void publish(const geometry_msgs::PoseStamped& m) {
-    mark_ = samples_.size();
+    mark();
     pose_pub_.publish(m);
   }
+  // The wrenches that wait_for_wrench_at waits for are those after now (publish() marks too).
+  void mark() { mark_ = samples_.size(); }
 
   // Lock-step: waits until the node has published, since the last publish(), the wrench of sim
   // time t (stamp T0 + t).
