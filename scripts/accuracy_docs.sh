@@ -40,5 +40,5 @@ with open(docs_path, "w", newline="") as f:
     w.writerows(rows)
 print(f"accuracy_docs: {len(new)} rows of {', '.join(ran)} in {docs_path} ({len(rows)} rows)")
 PY
-/usr/bin/python3 scripts/plot_accuracy.py docs/accuracy.csv -o docs/accuracy.png
+/usr/bin/python3 scripts/figures/plot_accuracy.py docs/accuracy.csv -o docs/accuracy.png
 /usr/bin/python3 scripts/docs_tables.py

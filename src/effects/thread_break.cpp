@@ -1,18 +1,15 @@
 #include "mps_sim/effects/thread_break.hpp"
 
-#include "mps_sim/effects/material_keys.hpp"
-
 namespace mps {
 
-std::unique_ptr<Effect> ThreadBreak::create(const ParamReader& params, World& world) {
-  params.expect_keys({"type", "material", "tools", "reach"});
-  const Index material = fluid_named_by(params, world, "material");
-  const auto index = tool_pair_named_by(params, world, "tools");
-  const double reach = params.positive("reach", 3.0) * world.spacing;
-  const double separation =
-      (world.tools.tool(index[1]).pose.position - world.tools.tool(index[0]).pose.position).norm();
-  return std::make_unique<ThreadBreak>(material, index[0], index[1], reach, separation);
-}
+ThreadBreak::ThreadBreak(const World& world, const Settings& settings)
+    : material_(settings.material),
+      tool_a_(settings.tools[0]),
+      tool_b_(settings.tools[1]),
+      reach_(settings.reach * world.spacing),
+      initial_separation_(
+          (world.tools.tool(tool_b_).pose.position - world.tools.tool(tool_a_).pose.position)
+              .norm()) {}
 
 bool ThreadBreak::bridged(const EffectContext& ctx) {
   const World& w = ctx.world;

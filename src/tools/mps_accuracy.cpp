@@ -7,7 +7,7 @@
 // (problem, dial setting):
 //   problem, dial, value, solver, tolerance, spacing, dt, courant, error, error_reference,
 //   wall_time_per_sim_second, particles, cpu_time_per_sim_second, status
-// scripts/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
+// scripts/figures/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
 //
 //   * error_reference says what the error is measured against (and its unit).
 //   * wall_time_per_sim_second = wall seconds of stepping (probe sampling excluded, no files are
@@ -91,9 +91,9 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/app/shear_wave.hpp"
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
-#include "mps_sim/validation/shear_wave.hpp"
 #include "scenes_dir.hpp"
 
 namespace {

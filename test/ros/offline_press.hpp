@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/sim/session.hpp"
+#include "mps_sim/app/session.hpp"
 #include "node_client.hpp"
 
 namespace mps_test {

@@ -581,7 +581,7 @@ TEST(PatientGeometry, ImageBallFillsItsVolume) {
 const std::string kAorta = std::string(MPS_SOURCE_DIR) + "/config/geometry/synthetic_aorta.nii.gz";
 const std::string kAortaStl =
     std::string(MPS_SOURCE_DIR) + "/config/geometry/synthetic_aorta_lumen.stl";
-// The volume's -x face (the inlet) and -y face (the outlet), from scripts/make_synthetic_aorta.py.
+// The volume's -x face (the inlet) and -y face (the outlet), from scripts/data/make_synthetic_aorta.py.
 constexpr double kInletX = -0.031, kOutletY = -0.050;
 constexpr double kLumenRadius = 0.004, kArch = 0.015, kInletY = -0.028;
 
@@ -862,11 +862,11 @@ TEST(PatientGeometry, GeometryKeys) {
                         kBodyLine, "clip.open", "", "unknown key");
   // Keys of another shape.
   expect_geometry_error(dir, mesh_body("cube.obj", ", label: 1"), kBodyLine, "label", "",
-                        "only for shape: image");
+                        "is for shape: image");
   expect_geometry_error(dir,
                         "  - {name: blood, material: blood, shape: box, min: [0, 0, 0], "
                         "max: [0.01, 0.01, 0.01], offset: 0.001}\n",
-                        kBodyLine, "offset", "", "only for shape: image or mesh");
+                        kBodyLine, "offset", "", "is for shape: image or mesh");
   expect_geometry_error(dir,
                         mesh_body("cube.obj",
                                   ", scale: 0.01, clip: {min: [0, 0, 0], "

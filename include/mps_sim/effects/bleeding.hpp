@@ -29,17 +29,14 @@
 //  - bleeding_ongoing every `report_interval` s while bleeding;
 //  - bleeding_stop when no particle leaked for `stop_after` s (rate 0).
 // The rate is the volume leaked over the last report_interval, divided by it.
-// Scene keys: material (the blood, a fluid), wall (an elastic_solid), closed_by (fixed_wall
-// materials, optional), threshold (default 0.25), report_interval (s, default 0.01), stop_after
-// (s, default 0.02).
+// Scene keys: docs/scene-reference.md, `type: bleeding`.
 #include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
-#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/effects/pipeline.hpp"
 
 namespace mps {
 
@@ -58,7 +55,6 @@ class Bleeding : public Effect {
   static constexpr const char* kWinding = "winding_number";  // w of the blood (last evaluated)
 
   Bleeding(World& world, Settings settings);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
   // The bleeding detector of a pipeline (nullptr if the scene lists none).
   static const Bleeding* of(const Pipeline& pipeline);
 

@@ -19,21 +19,24 @@
 //  - after the burst, the step at which at most `gone_share` of the bubble's initial air is left
 //    in it emits `bubble_gone` (value: the air particles left; a few can stay behind as
 //    entrained droplets of air, of 4-6 particles in the 2D scene).
-// Scene keys: air (material of the bubble), liquid (the water), gone_share (default 0.1), up
-// (default +y in 2D, +z in 3D).
+// Scene keys: docs/scene-reference.md, `type: bubble`.
 #include <memory>
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/mps/connected_parts.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class BubbleWatch : public Effect {
  public:
-  BubbleWatch(World& world, Index air, Index liquid, double gone_share, const Vec3& up);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
+  struct Settings {
+    Index air = -1;           // material of the bubble
+    Index liquid = -1;        // the water
+    double gone_share = 0.1;  // of the initial air, left in the bubble when it is gone
+    Vec3 up = Vec3::UnitY();  // vertical (normalised here; not zero)
+  };
+  BubbleWatch(World& world, const Settings& settings);
 
   std::string name() const override { return "bubble"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

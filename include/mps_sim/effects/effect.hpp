@@ -13,11 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/core/events.hpp"
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/operators.hpp"
-#include "mps_sim/sim/events.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps {
+
+// Field of fluid particles, optional: an effect sets it to 1 on particles that leave the simulation
+// through it (the air of a burst bubble, an outlet); the Stepper removes them after the step.
+inline constexpr const char* kRelease = "release";
 
 struct TimeStepLimit {
   double dt = std::numeric_limits<double>::infinity();
@@ -74,6 +78,13 @@ class Effect {
   // The scalar particle fields that hold this effect's state: a particle shift carries them to
   // the particle's new place (mps/particle_shifting.hpp) unless the scene lists its own.
   virtual std::vector<std::string> carried_fields() const { return {}; }
+  // The scalar particle fields holding a pressure this effect prescribes on the free surface
+  // (Laplace's, the polymer's n.tau.n): the pressure projection holds free-surface particles at
+  // their sum and solves for the capillary pressure (pressure/capillary_pressure.hpp).
+  virtual std::vector<std::string> surface_pressure_fields() const { return {}; }
+  // The uniform acceleration this effect gives every moving particle (gravity; zero for the
+  // others): the automatic domain leaves room for a jet thrown against it.
+  virtual Vec3 uniform_acceleration() const { return Vec3::Zero(); }
 };
 
 }  // namespace mps

@@ -10,25 +10,25 @@
 // value, the stretch length at break,
 //   stretch = |o_b - o_a| - |o_b - o_a|(t = 0),   o = the two tools' frame origins,
 // how far the grips have moved apart. It fires once.
-// Scene keys: material (the fluid), tools ([a, b]), reach (in l0, default 3).
+// Scene keys: docs/scene-reference.md, `type: thread_break`.
+#include <array>
 #include <memory>
 #include <vector>
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/mps/connected_parts.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class ThreadBreak : public Effect {
  public:
-  ThreadBreak(Index material, int tool_a, int tool_b, double reach, double initial_separation)
-      : material_(material),
-        tool_a_(tool_a),
-        tool_b_(tool_b),
-        reach_(reach),
-        initial_separation_(initial_separation) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
+  struct Settings {
+    Index material = -1;         // the fluid
+    std::array<int, 2> tools{};  // the tools that hold the thread
+    double reach = 3.0;          // in l0
+  };
+  // The stretch is measured from the tools' separation now.
+  ThreadBreak(const World& world, const Settings& settings);
 
   std::string name() const override { return "thread_break"; }
   void end_step(const EffectContext& ctx, EventLog& events) override;

@@ -21,12 +21,12 @@
 // materials (default: every fluid), formulation: stress (default: tau_v is integrated as it
 // stands) or log_conformation (log_conformation.hpp: psi = log(I + tau/G) is integrated and kept
 // in the fields psi_xx..psi_yz, so the conformation stays positive definite at any Weissenberg
-// number; tau_v is derived from it every step), surface_traction (default false, see below).
+// number; tau_v is derived from it every step), surface_traction (default none, see below).
 // Free surfaces: by default div tau_v is the MPS gradient of differences, sum_j (tau_j - tau_i)
 // e_ij, which treats the empty space beyond a free surface as if it carried tau_i (zero normal
 // gradient): a surface particle feels no pull from the stress of its neighbours, so a stretched
 // thread transmits no tension across a gap that opens between particle layers. With
-// surface_traction: true the empty space carries no stress (the traction-free surface of the
+// surface_traction: symmetric the empty space carries no stress (the traction-free surface of the
 // continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric form (each pair's forces are
 // equal and opposite), i.e. the difference form plus 2 tau_i sum_j e_ij over every particle j
 // (walls, tools and their inner particles taking tau_j = tau_i). The second sum is zero inside a
@@ -38,9 +38,9 @@
 // pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if surface tension is on): the
 // normal part of the traction-free condition (-p I + tau).n = -gamma kappa n, n the outward
 // normal, set on the surface the way the Laplace pressure is (the field kPolymerSurfacePressure,
-// which the pressure equation adds to kSurfacePressure; the Stepper's capillary pressure carries
-// it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour (dummies
-// too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
+// which the pressure equation adds to surface tension's; the projection's capillary pressure
+// carries it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour
+// (dummies too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
 // undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
 // included, and the tangential part of the condition is left to the difference form (no jump).
 // Where the free surface meets a wall, the wall and tool particles outside the pressure equation
@@ -64,7 +64,7 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/effects/viscoelastic/constitutive_model.hpp"
-#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/pressure/capillary_pressure.hpp"
 
 namespace mps {
 
@@ -76,16 +76,42 @@ class ViscoelasticStress : public Effect {
   // The same for psi = log c in the log-conformation formulation.
   static constexpr const char* kLogFields[6] = {"psi_xx", "psi_yy", "psi_zz",
                                                 "psi_xy", "psi_xz", "psi_yz"};
+  // Field of the polymer surface pressure n.tau.n (surface_traction: pressure), the normal stress
+  // a free-surface particle's pressure must balance for the traction-free surface
+  // (-p I + tau).n = 0 (Pa): a prescribed surface pressure (pressure/capillary_pressure.hpp).
+  static constexpr const char* kPolymerSurfacePressure = "polymer_surface_pressure";
   enum class Formulation { Stress, LogConformation };
-  // The free surface: none (difference form), symmetric (surface_traction: true), or the
+  // The free surface: none (difference form), symmetric (surface_traction: symmetric), or the
   // pressure n.tau.n held on it (surface_traction: pressure).
   enum class SurfaceTraction { None, Symmetric, Pressure };
+  enum class Model { UpperConvectedMaxwell, Giesekus, Larson, PhanThienTanner };
+  // The velocity gradient L: the plain MPS gradient, or renormalised (see the header comment).
+  enum class VelocityGradient { Mps, Renormalised };
+
+  struct Settings {
+    Model model = Model::UpperConvectedMaxwell;
+    double relaxation_time = 0.0;    // lambda (s)
+    double polymer_viscosity = 0.0;  // mu0 (Pa s)
+    double alpha = 0.0;              // Giesekus mobility (Eq. 35)
+    double zeta = 0.0;               // Larson (Eq. 36)
+    double modulus = 0.0;            // Larson's G (Pa)
+    double epsilon = 0.0;            // Phan-Thien-Tanner
+    std::vector<char> materials;     // per material: carries polymer stress
+    Formulation formulation = Formulation::Stress;
+    SurfaceTraction surface_traction = SurfaceTraction::None;
+    double artificial_stress = 0.0;     // Monaghan's eps (0: none)
+    bool wall_surface_pressure = true;  // surface_traction: pressure only
+    VelocityGradient velocity_gradient = VelocityGradient::Mps;
+  };
+  // The constitutive model the settings name.
+  static std::unique_ptr<ConstitutiveModel> make_model(const Settings& settings);
+
+  ViscoelasticStress(World& world, const Settings& settings);
 
   ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
                      std::vector<char> carries_stress, Formulation formulation,
                      SurfaceTraction surface_traction = SurfaceTraction::None,
                      double artificial_stress = 0.0);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscoelasticity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
@@ -93,6 +119,7 @@ class ViscoelasticStress : public Effect {
   // The integrated state: tau, or psi alone in the log-conformation formulation (tau is derived
   // from it; a Taylor step of tau's own components can leave the positive-definite cone).
   std::vector<std::string> carried_fields() const override;
+  std::vector<std::string> surface_pressure_fields() const override;
 
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
