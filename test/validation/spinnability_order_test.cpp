@@ -34,6 +34,12 @@ double stretch_at_break(const std::string& model, int seed) {
                                    "tools[0].trajectory[0].position=[-" + x_end + ", 0.0, 0.0]",
                                    "tools[1].trajectory[0].t=" + std::to_string(duration),
                                    "tools[1].trajectory[0].position=[" + x_end + ", 0.0, 0.0]"};
+  // A model takes only its own keys (the script's MODEL_SETS): the scene's Giesekus alpha goes,
+  // Larson's zeta and G = mu0 / lambda = 20 Pa come.
+  if (model == "larson") {
+    sets.insert(sets.end(),
+                {"effects[1].alpha=~", "effects[1].zeta=0.01", "effects[1].modulus=20.0"});
+  }
   if (seed > 0) sets.push_back("bodies[0].jitter_seed=" + std::to_string(seed));
   mps::Scene scene =
       mps::load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/spinnability.yaml",
