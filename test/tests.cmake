@@ -187,6 +187,12 @@ mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_te
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_sim_time_test test/ros/sim_time.test test/ros/sim_time_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_tf_source_test test/ros/tf_source.test test/ros/tf_source_test.cpp TIMEOUT 180)
+mps_add_rostest(ros_multi_tool_test test/ros/multi_tool.test test/ros/multi_tool_test.cpp
+  TIMEOUT 180)
+mps_add_rostest(ros_nodelet_test test/ros/nodelet.test test/ros/nodelet_test.cpp TIMEOUT 180)
+if(TARGET ros_nodelet_test)
+  add_dependencies(ros_nodelet_test mps_sim_nodelet)
+endif()
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
 # roscore; scene.launch's required `scene` arg may stay unset).
