@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,7 @@
 
 namespace {
 
+using mps_test::spin_until;
 using mps_test::stamp_at;
 
 // One tool's topics: its poses out, the sim times (stamp - T0) of its wrenches in.
@@ -41,16 +41,6 @@ struct ToolTopics {
   std::vector<double> times;
 };
 
-bool wait_for(const std::function<bool()>& cond, double timeout) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && !cond() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    ros::WallDuration(0.002).sleep();
-  }
-  ros::spinOnce();
-  return cond();
-}
-
 // The scene's rest poses (vessel_section_2d.yaml); the jaw moves down 0.5 mm per 20 ms.
 constexpr double kSupportY = -0.0105;
 constexpr double kJawY = 0.0105;
@@ -58,7 +48,7 @@ constexpr double kJawY = 0.0105;
 TEST(MultiTool, LockstepWaitsForTheToolThatLags) {
   ros::NodeHandle nh;
   ToolTopics support(nh, "support"), jaw(nh, "jaw");
-  ASSERT_TRUE(wait_for(
+  ASSERT_TRUE(spin_until(
       [&] {
         return support.pose.getNumSubscribers() > 0 && jaw.pose.getNumSubscribers() > 0 &&
                support.wrench.getNumPublishers() > 0 && jaw.wrench.getNumPublishers() > 0;
@@ -69,24 +59,24 @@ TEST(MultiTool, LockstepWaitsForTheToolThatLags) {
   // t = 0 for both anchors the clock; then the jaw runs ahead to 0.04 s.
   support.publish(0.0, kSupportY);
   jaw.publish(0.0, kJawY);
-  wait_for([] { return false; }, 0.3);
+  spin_until([] { return false; }, 0.3);
   jaw.publish(0.02, kJawY - 0.0005);
   jaw.publish(0.04, kJawY - 0.0010);
-  wait_for([] { return false; }, 1.0);
+  spin_until([] { return false; }, 1.0);
   EXPECT_LE(jaw.latest(), 1e-9) << "stepped past the support's last stamp (0)";
 
   // The support reaches 0.02 s: the steps up to it, not to the jaw's 0.04.
   support.publish(0.02, kSupportY);
-  ASSERT_TRUE(wait_for([&] { return jaw.latest() >= 0.02 - 1e-6; }, 60.0))
+  ASSERT_TRUE(spin_until([&] { return jaw.latest() >= 0.02 - 1e-6; }, 60.0))
       << "no wrench at the support's stamp 0.02";
-  wait_for([] { return false; }, 1.0);
+  spin_until([] { return false; }, 1.0);
   EXPECT_NEAR(jaw.latest(), 0.02, 1e-6) << "stepped past the support's last stamp (0.02)";
 
   // And to 0.04, where both have poses.
   support.publish(0.04, kSupportY);
-  ASSERT_TRUE(wait_for([&] { return jaw.latest() >= 0.04 - 1e-6; }, 60.0))
+  ASSERT_TRUE(spin_until([&] { return jaw.latest() >= 0.04 - 1e-6; }, 60.0))
       << "no wrench at the common stamp 0.04";
-  ASSERT_TRUE(wait_for([&] { return support.times.size() == jaw.times.size(); }, 5.0));
+  ASSERT_TRUE(spin_until([&] { return support.times.size() == jaw.times.size(); }, 5.0));
   EXPECT_EQ(support.times, jaw.times) << "one wrench per tool per step, stamped alike";
   EXPECT_GT(jaw.times.size(), 2u);
 }

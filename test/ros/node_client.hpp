@@ -36,6 +36,18 @@ inline double press_y(double t) {
   return 0.20;
 }
 
+// Spins the global callback queue until cond() holds or timeout (wall seconds) passes. Returns
+// cond().
+inline bool spin_until(const std::function<bool()>& cond, double timeout) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::ok() && !cond() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.002).sleep();
+  }
+  ros::spinOnce();
+  return cond();
+}
+
 struct Sample {
   double t;                      // sim time of the wrench (stamp - T0)
   geometry_msgs::Wrench wrench;  // on the probe, probe frame
@@ -48,15 +60,8 @@ class NodeClient {
         wrench_sub_(nh_.subscribe("tools/probe/wrench", 1000, &NodeClient::on_wrench, this)),
         status_sub_(nh_.subscribe("status", 100, &NodeClient::on_status, this)) {}
 
-  // Spins until cond() holds or timeout (wall seconds) passes. Returns cond().
   bool wait_for(const std::function<bool()>& cond, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::ok() && !cond() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.002).sleep();
-    }
-    ros::spinOnce();
-    return cond();
+    return spin_until(cond, timeout);
   }
 
   // Waits until the node subscribes to the poses (unless they come from tf), publishes wrenches
