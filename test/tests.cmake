@@ -82,6 +82,7 @@ mps_add_test(unit_viscoelastic_velocity_gradient unit test/unit/viscoelastic_vel
 mps_add_test(unit_particle_shifting unit test/unit/particle_shifting_test.cpp TIMEOUT 60)
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)
+mps_add_test(unit_elastic_stress unit test/unit/elastic_stress_test.cpp TIMEOUT 60)
 mps_add_test(unit_bleeding unit test/unit/bleeding_test.cpp TIMEOUT 60)
 mps_add_test(unit_patient_geometry unit test/unit/patient_geometry_test.cpp TIMEOUT 60)
 if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifticlib
@@ -101,12 +102,33 @@ mps_add_test(validation_viscoelastic_shear_wave validation test/validation/visco
 mps_add_test(validation_laplace_pressure validation test/validation/laplace_pressure_test.cpp TIMEOUT 300)
 mps_add_test(validation_inflow_outflow validation test/validation/inflow_outflow_test.cpp TIMEOUT 300)
 mps_add_test(validation_vessel_bleeding validation test/validation/vessel_bleeding_test.cpp TIMEOUT 120)
+mps_add_test(validation_vessel_lumen validation test/validation/vessel_lumen_test.cpp TIMEOUT 120)
+mps_add_test(validation_spinnability_order validation test/validation/spinnability_order_test.cpp
+  TIMEOUT 900)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
-foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding unit_contact unit_rupture unit_bleeding)
+foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding validation_vessel_lumen
+    unit_contact unit_rupture unit_bleeding)
   if(TARGET ${t})
     set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()
 endforeach()
+
+# ---- limits (label "limits"): physics the engine does not meet today, run on demand
+# (scripts/run_tests.sh leaves the labels "limits" and "long" out unless given arguments;
+# `ctest -L limits`). Each test says what it measures and what it should be.
+if(TARGET validation_vessel_lumen)
+  add_test(NAME limits_vessel_tube_squeeze COMMAND validation_vessel_lumen
+    --gtest_filter=VesselLumen3D.DISABLED_SqueezedTubeKeepsItsBlood --gtest_also_run_disabled_tests)
+  set_tests_properties(limits_vessel_tube_squeeze PROPERTIES LABELS "limits" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
+
+# ---- long (label "long"): validation runs of many minutes, out of the default run (`ctest -L long`)
+if(TARGET validation_spinnability_order)
+  add_test(NAME spinnability_order_seeds COMMAND validation_spinnability_order)
+  set_tests_properties(spinnability_order_seeds PROPERTIES LABELS "long" TIMEOUT 2400
+    ENVIRONMENT "MPS_SPINNABILITY_SEEDS=3")
+endif()
 
 # ---- stability: the hard-case suite -------------------------------------------------------------
 mps_add_test(stability_hard_cases stability test/stability/hard_cases_test.cpp TIMEOUT 600)
@@ -165,6 +187,14 @@ mps_add_rostest(ros_lockstep_test test/ros/lockstep.test test/ros/lockstep_test.
 mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 mps_add_rostest(ros_interactive_test test/ros/interactive.test test/ros/interactive_test.cpp TIMEOUT 180)
+mps_add_rostest(ros_sim_time_test test/ros/sim_time.test test/ros/sim_time_test.cpp TIMEOUT 180)
+mps_add_rostest(ros_tf_source_test test/ros/tf_source.test test/ros/tf_source_test.cpp TIMEOUT 180)
+mps_add_rostest(ros_multi_tool_test test/ros/multi_tool.test test/ros/multi_tool_test.cpp
+  TIMEOUT 180)
+mps_add_rostest(ros_nodelet_test test/ros/nodelet.test test/ros/nodelet_test.cpp TIMEOUT 180)
+if(TARGET ros_nodelet_test)
+  add_dependencies(ros_nodelet_test mps_sim_nodelet)
+endif()
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
 # roscore; scene.launch's required `scene` arg may stay unset).
@@ -192,12 +222,35 @@ foreach(t validation_hydrostatic_tank validation_poiseuille_series validation_da
   endif()
 endforeach()
 
-# ---- accuracy: the quick accuracy-versus-cost report still runs end to end (label accuracy) ----
+# ---- accuracy (label accuracy): the quick accuracy-versus-cost report runs end to end, and every
+# row's error is within the bound of its reference (scripts/check_accuracy.py states each budget)
 add_test(NAME accuracy_quick
   COMMAND mps_accuracy --quick --threads 1 --out ${CMAKE_BINARY_DIR}/accuracy
           --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
 set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
-  ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" FIXTURES_SETUP accuracy_report)
+add_test(NAME accuracy_quick_bounds
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_accuracy.py
+          ${CMAKE_BINARY_DIR}/accuracy/accuracy.csv)
+set_tests_properties(accuracy_quick_bounds PROPERTIES LABELS "accuracy" TIMEOUT 60
+  FIXTURES_REQUIRED accuracy_report)
+
+# ---- fuzz corpora (label unit): every committed fuzz input through the fuzzer's own entry point,
+# built as a plain executable (fuzz/corpus_replay_main.cpp: no libFuzzer, no sanitizer). Seeds and
+# corpus both; a failure prints the input last.
+# Each links the layer its fuzzer links (CMakeLists.txt's fuzzing block).
+foreach(target scene_loader geometry_loader)
+  add_executable(${target}_corpus_replay fuzz/${target}_fuzzer.cpp fuzz/corpus_replay_main.cpp)
+endforeach()
+target_link_libraries(scene_loader_corpus_replay mps_app)
+target_link_libraries(geometry_loader_corpus_replay mps_scene)
+foreach(target scene_loader geometry_loader)
+  add_test(NAME fuzz_corpus_${target}
+    COMMAND ${target}_corpus_replay ${PROJECT_SOURCE_DIR}/test/fuzz/${target}
+            ${PROJECT_SOURCE_DIR}/test/fuzz/${target}_corpus)
+  set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS "unit" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1")
+endforeach()
 
 # ---- docs: every table of results in README.md and docs/*.md is what scripts/docs_tables.py makes
 # from its result file in docs/ (label unit: no simulation, a fraction of a second) -------------

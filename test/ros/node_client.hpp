@@ -36,6 +36,18 @@ inline double press_y(double t) {
   return 0.20;
 }
 
+// Spins the global callback queue until cond() holds or timeout (wall seconds) passes. Returns
+// cond().
+inline bool spin_until(const std::function<bool()>& cond, double timeout) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::ok() && !cond() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.002).sleep();
+  }
+  ros::spinOnce();
+  return cond();
+}
+
 struct Sample {
   double t;                      // sim time of the wrench (stamp - T0)
   geometry_msgs::Wrench wrench;  // on the probe, probe frame
@@ -48,24 +60,18 @@ class NodeClient {
         wrench_sub_(nh_.subscribe("tools/probe/wrench", 1000, &NodeClient::on_wrench, this)),
         status_sub_(nh_.subscribe("status", 100, &NodeClient::on_status, this)) {}
 
-  // Spins until cond() holds or timeout (wall seconds) passes. Returns cond().
   bool wait_for(const std::function<bool()>& cond, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::ok() && !cond() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.002).sleep();
-    }
-    ros::spinOnce();
-    return cond();
+    return spin_until(cond, timeout);
   }
 
-  // Waits until the node subscribes to the poses, publishes wrenches to us and sends status.
-  bool connect(double timeout = 60.0) {
+  // Waits until the node subscribes to the poses (unless they come from tf), publishes wrenches
+  // to us and sends status.
+  bool connect(double timeout = 60.0, bool poses_on_topic = true) {
     statuses_.clear();
     return wait_for(
         [&] {
-          return pose_pub_.getNumSubscribers() > 0 && wrench_sub_.getNumPublishers() > 0 &&
-                 !statuses_.empty();
+          return (!poses_on_topic || pose_pub_.getNumSubscribers() > 0) &&
+                 wrench_sub_.getNumPublishers() > 0 && !statuses_.empty();
         },
         timeout);
   }
@@ -82,9 +88,11 @@ class NodeClient {
     publish(m);
   }
   void publish(const geometry_msgs::PoseStamped& m) {
-    mark_ = samples_.size();
+    mark();
     pose_pub_.publish(m);
   }
+  // The wrenches that wait_for_wrench_at waits for are those after now (publish() marks too).
+  void mark() { mark_ = samples_.size(); }
 
   // Lock-step: waits until the node has published, since the last publish(), the wrench of sim
   // time t (stamp T0 + t).
