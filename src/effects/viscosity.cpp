@@ -1,9 +1,9 @@
 #include "mps_sim/effects/viscosity.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/no_slip_mirror.hpp"
 
 namespace mps {
 
@@ -25,7 +25,6 @@ void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& ac
   const std::vector<double>* depth = mirror ? &p.scalar_field(kWallDistance) : nullptr;
   const double re = w.re_laplacian();
   const double coef = ctx.ops.laplacian_coefficient();
-  const double l0 = w.spacing;
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     if (!moves_freely(p.kind[i])) continue;
@@ -35,15 +34,7 @@ void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& ac
       acc[i] += nu * ctx.ops.laplacian(i, p.velocity);
       continue;
     }
-    // i's distance to the wall surface, from its nearest wall neighbour (at least l0/2, the
-    // closest a lattice particle sits to a wall, so the extrapolation ratio stays bounded).
-    double di = std::numeric_limits<double>::infinity();
-    for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
-      if (moves_freely(p.kind[*jp])) continue;
-      di = std::min(di,
-                    w.domain.displacement(p.position[i], p.position[*jp]).norm() - (*depth)[*jp]);
-    }
-    di = std::max(di, 0.5 * l0);
+    const double di = distance_to_wall(w, ctx.ops.neighbors(), i, *depth);
     Vec3 sum = Vec3::Zero();
     for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
       const Index j = *jp;
@@ -51,8 +42,8 @@ void Viscosity::add_acceleration(const EffectContext& ctx, std::vector<Vec3>& ac
       if (wij <= 0.0) continue;
       Vec3 uj = p.velocity[j];
       if (!moves_freely(p.kind[j])) {
-        const double ratio = std::min((*depth)[j] / di, 1.5 * w.radii.laplacian);
-        uj = p.velocity[j] - ratio * (p.velocity[i] - p.velocity[j]);
+        uj = mirrored_velocity(p.velocity[i], p.velocity[j], (*depth)[j], di,
+                               1.5 * w.radii.laplacian);
       }
       sum += (uj - p.velocity[i]) * wij;
     }

@@ -8,6 +8,7 @@
 #include "mps_sim/effects/material_keys.hpp"
 #include "mps_sim/effects/viscoelastic/log_conformation.hpp"
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/no_slip_mirror.hpp"
 #include "mps_sim/mps/renormalisation.hpp"
 
 namespace mps {
@@ -20,7 +21,8 @@ constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
   params.expect_keys({"type", "model", "relaxation_time", "polymer_viscosity", "alpha", "zeta",
                       "modulus", "epsilon", "materials", "formulation", "surface_traction",
-                      "artificial_stress", "wall_surface_pressure", "velocity_gradient"});
+                      "artificial_stress", "wall_surface_pressure", "velocity_gradient",
+                      "stress_divergence"});
   const std::string model = params.text("model");
   const double lambda = params.positive("relaxation_time");
   const double mu0 = params.positive("polymer_viscosity");
@@ -58,10 +60,15 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   if (params.has("wall_surface_pressure") && traction != "pressure") {
     params.fail("wall_surface_pressure", "is for surface_traction: pressure");
   }
-  const std::string gradient = params.text("velocity_gradient", "mps");
-  if (gradient != "mps" && gradient != "renormalised") {
-    params.fail("velocity_gradient", "expected mps or renormalised (got '" + gradient + "')");
-  }
+  const auto operator_choice = [&](const char* key) {
+    const std::string v = params.text(key, "renormalised");
+    if (v != "mps" && v != "renormalised") {
+      params.fail(key, "expected renormalised or mps (got '" + v + "')");
+    }
+    return v == "renormalised";
+  };
+  const bool renormalised_gradient = operator_choice("velocity_gradient");
+  const bool renormalised_divergence = operator_choice("stress_divergence");
   std::vector<char> carries = listed_fluids(params, world, "materials");
   auto effect = std::make_unique<ViscoelasticStress>(
       world, std::move(m), std::move(carries),
@@ -71,7 +78,8 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
                                : SurfaceTraction::None,
       artificial);
   effect->wall_surface_pressure_ = wall_pressure;
-  effect->renormalised_gradient_ = gradient == "renormalised";
+  effect->renormalised_gradient_ = renormalised_gradient;
+  effect->renormalised_divergence_ = renormalised_divergence;
   return effect;
 }
 
@@ -130,6 +138,8 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   const bool pressure = surface_traction_ == SurfaceTraction::Pressure;
   std::vector<double>* surface_pressure =
       pressure ? &p.scalar_field(kPolymerSurfacePressure) : nullptr;
+  const std::vector<double>* depth =
+      p.has_field(kWallDistance) ? &p.scalar_field(kWallDistance) : nullptr;
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
@@ -137,15 +147,22 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       if (pressure) (*surface_pressure)[i] = 0.0;
       continue;
     }
-    Mat3 grad_u = Mat3::Zero();    // L_ab = d u_a / d x_b (Eq. 38)
-    Mat3 m = Mat3::Zero();         // the renormalisation of grad_u (renormalised_gradient_)
-    Vec3 div = Vec3::Zero();       // (div tau)_a = d tau_ab / d x_b (Eq. 32)
+    // Walls and tools in the velocity gradient: the no-slip mirror (no_slip_mirror.hpp), as in
+    // the solvent's Laplacian. With a wall particle's own velocity the no-slip condition would sit
+    // half a layer behind the wall surface, and the first fluid layer of a shear flow would see
+    // about 3/4 of its shear rate (the plain gradient) and carry 3/4 of its polymer stress.
+    const double di = depth ? distance_to_wall(w, ctx.ops.neighbors(), i, *depth) : 0.0;
+    Mat3 grad_u = Mat3::Zero();  // L_ab = d u_a / d x_b (Eq. 38), as the neighbour sum S_i
+    Mat3 m = Mat3::Zero();       // sum_j w_ij r_ij r_ij^T / r_ij^2 over every neighbour
+    // tau's neighbour sums along each axis c, dtau[c]_ab = sum_j (tau_j - tau_i)_ab e_ij,c, over
+    // the stress carriers; Eq. 32's plain MPS divergence is d/n0 sum_b dtau[b]_ab.
+    std::array<Mat3, 3> dtau = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+    Mat3 m_carriers = Mat3::Zero();  // the same as m over the stress carriers
+    Vec3 artificial_force = Vec3::Zero();
     Vec3 occupied = Vec3::Zero();  // sum_j e_ij over every particle: -n delta at a free surface
     double bound = 0.0;            // sum_j |e_ij| >= |occupied|
     for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
       const Index j = *jp;
-      const bool dummy = p.kind[j] == ParticleKind::Dummy;
-      if (dummy && surface_traction_ == SurfaceTraction::None) continue;
       const Vec3 r = w.domain.displacement(p.position[i], p.position[j]);
       const double r2 = r.squaredNorm();
       const double wij = weight(std::sqrt(r2), re);
@@ -153,17 +170,25 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       const Vec3 e = (wij / r2) * r;
       occupied += e;
       bound += wij / std::sqrt(r2);
-      if (dummy) continue;
-      grad_u += (p.velocity[j] - p.velocity[i]) * e.transpose();
-      if (renormalised_gradient_) add_to_renormalisation(m, r, r2, wij);
+      const Vec3 uj = moves_freely(p.kind[j]) || !depth
+                          ? p.velocity[j]
+                          : mirrored_velocity(p.velocity[i], p.velocity[j], (*depth)[j], di,
+                                              1.5 * w.radii.gradient);
+      grad_u += (uj - p.velocity[i]) * e.transpose();
+      add_to_renormalisation(m, r, r2, wij);
       if (!carries(p, j)) continue;
-      div += (tau_[j] - tau_[i]) * e;
+      const Mat3 jump = tau_[j] - tau_[i];
+      for (int c = 0; c < 3; ++c) dtau[c] += jump * e(c);
+      add_to_renormalisation(m_carriers, r, r2, wij);
       if (artificial) {
         const double f2 = (wij / w_l0) * (wij / w_l0);
-        div += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
+        artificial_force += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
       }
     }
-    if (symmetric) div += 2.0 * tau_[i] * occupied;  // = sum_j (tau_i + tau_j) e_ij
+    const Vec3 div =
+        coef * artificial_force + stress_divergence(dtau, m, m_carriers, coef, w.dimension());
+    // = sum_j (tau_i + tau_j) e_ij: the jump to the empty side's zero stress
+    const Vec3 jump_to_empty = symmetric ? Vec3(2.0 * coef * tau_[i] * occupied) : Vec3::Zero();
     if (pressure) (*surface_pressure)[i] = normal_stress(i, occupied, bound, w.dimension());
     Mat3 inverse;
     if (renormalised_gradient_ && invert_renormalisation(m, w.dimension(), inverse)) {
@@ -172,7 +197,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       grad_u *= coef;
     }
     if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
-    acc[i] += coef * div / w.materials[p.material[i]].density;
+    acc[i] += (div + jump_to_empty) / w.materials[p.material[i]].density;
     advance(i, grad_u, ctx.dt);
   }
   if (pressure && wall_surface_pressure_) wall_surface_pressure(ctx, *surface_pressure);
@@ -186,6 +211,42 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     largest = std::max(largest, tau.norm());
   }
   largest_stress_ = largest;
+}
+
+// The polymer stress has no boundary condition at a wall: it is what the flow beside the wall
+// makes it. So walls, tools and the particles of other materials carry the carriers' stress
+// extended linearly, tau_j = tau_i + (grad tau)_i . r_ij, with (grad tau)_i = dtau M_carriers^-1
+// the renormalised gradient over the stress carriers (exact for a linear stress, however
+// one-sided the neighbourhood). Counted as tau_j = tau_i instead (no jump: a zero normal
+// gradient), a wall would leave a particle beside it only the fluid side's share of the stress
+// gradient, about half in the first layer: the first layers would pass on too little of the wall
+// shear stress, the channel's flux would be too large by O(l0 / h) (+14 % in the 20-particle
+// Oldroyd-B channel at steady state, the polymer 90 % of the viscosity), and the polymer would
+// seem less viscous than it is.
+//  - renormalised: div tau_a = sum_b (grad tau)_ab,b = sum_b sum_c dtau[c]_ab (M_carriers^-1)_cb.
+//    The wall particles' extension is then implied (their sum over the carriers' gradient adds
+//    nothing the gradient does not already say), and so is the free surface's: the empty space
+//    carries the extension too.
+//  - mps: the plain d/n0 sum over the carriers (exact on a full lattice only: on a sheared one,
+//    the rows of a channel flow sliding past each other, it is a few % short) plus the walls'
+//    pairs, sum_j (grad tau)_i r_ij e_ij = dtau M_carriers^-1 M_walls, M_walls over every
+//    neighbour that carries no stress; the empty space beyond a free surface counts as tau_i.
+// Where M_carriers is ill-posed (a thread one or two particles across) the plain sum over the
+// carriers stands alone.
+Vec3 ViscoelasticStress::stress_divergence(const std::array<Mat3, 3>& dtau, const Mat3& m_all,
+                                           const Mat3& m_carriers, double coef,
+                                           int dimension) const {
+  Mat3 inverse;
+  Mat3 k = coef * Mat3::Identity();  // div tau_a = sum_b sum_c dtau[c]_ab k_cb
+  if (invert_renormalisation(m_carriers, dimension, inverse)) {
+    k = renormalised_divergence_ ? inverse
+                                 : Mat3(coef * (Mat3::Identity() + inverse * (m_all - m_carriers)));
+  }
+  Vec3 div = Vec3::Zero();
+  for (int b = 0; b < 3; ++b) {
+    for (int c = 0; c < 3; ++c) div += k(c, b) * dtau[c].col(b);
+  }
+  return div;
 }
 
 // In the log-conformation formulation tau_i comes from psi_i, never from the tau fields: those are

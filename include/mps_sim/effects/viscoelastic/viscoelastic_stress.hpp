@@ -3,17 +3,26 @@
 // fluid materials carries a polymer stress tau_v, advanced by a constitutive model (UCM,
 // Giesekus Eq. 35, Larson Eq. 36, Phan-Thien-Tanner; constitutive_model.hpp) under its velocity
 // gradient, and the fluid feels div tau_v (Eq. 32).
-//  - L_i = grad u at i (Eq. 38) by the MPS gradient (Eq. 19) of each velocity component over
-//    all neighbours with a velocity (fluid, walls and tools: their velocity is the no-slip value);
-//    with velocity_gradient: renormalised, the same sum times M_i^-1 (renormalisation.hpp), exact
-//    for a linear velocity however few the neighbours: the plain gradient's d / n0 sees in a
-//    thread a few particles across only the share of the neighbours it has, and the polymer there
-//    a fraction of the strain rate (measured: the spinnability section of the README).
+//  - L_i = grad u at i (Eq. 38) from the neighbour sum S_i = sum_j (u_j - u_i) e_ij^T,
+//    e_ij = w_ij r_ij / r_ij^2, over every neighbour: times M_i^-1, M_i = sum_j w_ij r_ij r_ij^T /
+//    r_ij^2 (velocity_gradient: renormalised, the default; renormalisation.hpp), exact for a
+//    linear velocity however few or irregular the neighbours, or times d / n0 (velocity_gradient:
+//    mps, Eq. 19), exact on a full lattice only. Wall, tool and dummy neighbours take the no-slip
+//    mirror of i's velocity (no_slip_mirror.hpp), as in the solvent's Laplacian, so that the
+//    shear flow beside a wall is seen whole.
 //  - tau_v at i advances by RK4 steps of the model's ODE with L_i held over the step, as many as
 //    keep |L_i| h <= 0.5 (one while the flow is smooth); a state that comes out non-finite is
 //    kept, so that the Stepper's checks see it and roll the step back or report it.
-//  - div tau_v by the MPS gradient of each row of tau over the neighbours that carry stress; a
-//    wall or another material counts as tau_j = tau_i (no stress jump at a wall).
+//  - div tau_v (Eq. 32) from the sums dtau_i = sum_j (tau_j - tau_i) e_ij over the neighbours that
+//    carry stress, times their M^-1 (stress_divergence: renormalised, the default) or d / n0
+//    (mps). Walls, tools and other materials carry the carriers' stress extended linearly:
+//    the polymer stress has no condition at a wall, and the first layers beside a wall must pass
+//    the wall shear stress on (stress_divergence in the .cpp has the reasoning).
+//  Both operators are renormalised by default because a flow does not keep the lattice: in a
+//  channel the particle rows slide past each other, and on the sheared lattice the plain sums
+//  miss a few % of the shear rate and of the stress gradient. With the plain ones a 20-particle
+//  Oldroyd-B channel (the polymer 90 % of the viscosity) flowed 6 % too fast at l0 = h/10 and
+//  h/20 alike; renormalised, within 1 % and falling with l0 (validation_viscoelastic_channel).
 // The solvent part tau_s = 2 mu_s D of Eq. 33-34 is the material's own viscosity (the
 // `viscosity` effect): list both for a solvent + polymer fluid.
 // Scene keys: model (ucm | giesekus | larson | ptt), relaxation_time (lambda, s),
@@ -22,16 +31,17 @@
 // stands) or log_conformation (log_conformation.hpp: psi = log(I + tau/G) is integrated and kept
 // in the fields psi_xx..psi_yz, so the conformation stays positive definite at any Weissenberg
 // number; tau_v is derived from it every step), surface_traction (default false, see below).
-// Free surfaces: by default div tau_v is the MPS gradient of differences, sum_j (tau_j - tau_i)
-// e_ij, which treats the empty space beyond a free surface as if it carried tau_i (zero normal
-// gradient): a surface particle feels no pull from the stress of its neighbours, so a stretched
-// thread transmits no tension across a gap that opens between particle layers. With
+// Free surfaces: by default (surface_traction: false) div tau_v comes from the differences
+// tau_j - tau_i alone, which give the empty space beyond a free surface the carriers' stress
+// extended linearly (renormalised) or tau_i (mps): either way no jump to the zero stress outside,
+// so a surface particle feels no pull from the stress of its neighbours, and a stretched thread
+// transmits no tension across a gap that opens between particle layers. With
 // surface_traction: true the empty space carries no stress (the traction-free surface of the
 // continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric form (each pair's forces are
-// equal and opposite), i.e. the difference form plus 2 tau_i sum_j e_ij over every particle j
-// (walls, tools and their inner particles taking tau_j = tau_i). The second sum is zero inside a
-// full neighbourhood; at a surface it is -n delta, and the factor 2 adds the half of the stress
-// jump that the empty side, which has no particles, would contribute: the end of a block in
+// equal and opposite), i.e. the difference form (as above) plus d/n0 2 tau_i sum_j e_ij over every
+// particle j (walls, tools and their inner particles taking tau_j = tau_i). The second sum is zero
+// inside a full neighbourhood; at a surface it is -n delta, and the factor 2 adds the half of the
+// stress jump that the empty side, which has no particles, would contribute: the end of a block in
 // tension T is pulled inward by T per area (unit_viscoelastic_surface_traction; with factor 1:
 // T / 2). A particle at the end of a stretched thread is pulled back along it.
 // surface_traction: pressure keeps the difference form and holds each free-surface particle's
@@ -114,6 +124,11 @@ class ViscoelasticStress : public Effect {
   // surface_traction: pressure: each wall, tool or solid particle's prescribed surface pressure,
   // the weight-averaged n.tau.n of its stress-carrying neighbours (0 without any).
   void wall_surface_pressure(const EffectContext& ctx, std::vector<double>& surface_pressure) const;
+  // div tau_i (Eq. 32) from tau's neighbour sums dtau[c] = sum_j (tau_j - tau_i) e_ij,c over the
+  // stress carriers, the renormalisation matrices over every neighbour and over the carriers, and
+  // the plain gradient's d / n0 (coef); see stress_divergence in the .cpp.
+  Vec3 stress_divergence(const std::array<Mat3, 3>& dtau, const Mat3& m_all, const Mat3& m_carriers,
+                         double coef, int dimension) const;
   // Advances the state of particle i (from tau_[i] or psi_[i]) over dt under grad_u.
   void advance(Index i, const Mat3& grad_u, double dt);
 
@@ -127,9 +142,11 @@ class ViscoelasticStress : public Effect {
   // surface_traction: pressure: walls beside the polymer's free surface take its n.tau.n
   // (wall_surface_pressure key, default true; false: 0, as before).
   bool wall_surface_pressure_ = true;
-  // velocity_gradient: renormalised: L_i = S_i M_i^-1 (renormalisation.hpp) where M_i is
-  // well-conditioned, the plain MPS gradient elsewhere; mps (default): the plain one everywhere.
-  bool renormalised_gradient_ = false;
+  // velocity_gradient: renormalised (default): L_i = S_i M_i^-1 (renormalisation.hpp) where
+  // M_i is well-conditioned, the plain MPS gradient elsewhere; mps: the plain one everywhere.
+  bool renormalised_gradient_ = true;
+  // stress_divergence: renormalised (default) or mps, the two forms of stress_divergence.
+  bool renormalised_divergence_ = true;
   double largest_stress_ = 0.0;  // max |tau| after the last step, for the time-step limit
 };
 
