@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the tests (CTest: labels unit, validation, stability), then the quick
-# accuracy report. Extra arguments go to ctest (e.g. -L unit).
+# accuracy report. Extra arguments go to ctest (e.g. -L unit). The label validation_long (long
+# convergence runs) is left out: cd build && ctest -L validation_long runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -10,4 +11,4 @@ export PATH="/usr/bin:$PATH"
 # makes 2 threads 10-100x slower than 1 (measured by mps_bench).
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 cd build
-ctest --output-on-failure -j1 "$@"
+ctest --output-on-failure -j1 -LE validation_long "$@"

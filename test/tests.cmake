@@ -1,5 +1,6 @@
 # Unit, validation and stability tests (GoogleTest, registered with CTest by catkin).
-# Labels: "unit", "validation", "stability". The default ctest run runs them all;
+# Labels: "unit", "validation", "stability", and "validation_long" (long convergence runs that
+# scripts/run_tests.sh leaves out: ctest -L validation_long). The default ctest run runs them all;
 # `ctest -L unit` runs one group. `make tests` builds every test executable.
 find_package(GTest REQUIRED)
 
@@ -56,6 +57,7 @@ mps_add_test(unit_particles_permute unit test/unit/particles_permute_test.cpp TI
 mps_add_test(unit_tool_set unit test/unit/tool_set_test.cpp TIMEOUT 60)
 mps_add_test(unit_constitutive_model unit test/unit/constitutive_model_test.cpp TIMEOUT 60)
 mps_add_test(unit_log_conformation unit test/unit/log_conformation_test.cpp TIMEOUT 60)
+mps_add_test(unit_oldroyd_b_channel_series unit test/unit/oldroyd_b_channel_series_test.cpp TIMEOUT 60)
 mps_add_test(unit_thread_break unit test/unit/thread_break_test.cpp TIMEOUT 60)
 mps_add_test(unit_surface_tension unit test/unit/surface_tension_test.cpp TIMEOUT 60)
 mps_add_test(unit_viscoelastic_surface_traction unit test/unit/viscoelastic_surface_traction_test.cpp TIMEOUT 60)
@@ -80,11 +82,17 @@ mps_add_test(validation_tool_buoyancy validation test/validation/tool_buoyancy_t
 mps_add_test(validation_cantilever validation test/validation/cantilever_test.cpp TIMEOUT 300)
 mps_add_test(validation_filled_ring validation test/validation/filled_ring_test.cpp TIMEOUT 300)
 mps_add_test(validation_viscoelastic_shear_wave validation test/validation/viscoelastic_shear_wave_test.cpp TIMEOUT 300)
+mps_add_test(validation_viscoelastic_channel validation test/validation/viscoelastic_channel_test.cpp TIMEOUT 600)
+# Label validation_long: outside scripts/run_tests.sh (ctest -LE validation_long); run with
+# ctest -L validation_long.
+mps_add_test(validation_long_viscoelastic_channel validation_long
+  test/validation/viscoelastic_channel_convergence_test.cpp TIMEOUT 1800)
 mps_add_test(validation_laplace_pressure validation test/validation/laplace_pressure_test.cpp TIMEOUT 300)
 mps_add_test(validation_inflow_outflow validation test/validation/inflow_outflow_test.cpp TIMEOUT 300)
 mps_add_test(validation_vessel_bleeding validation test/validation/vessel_bleeding_test.cpp TIMEOUT 120)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
-foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding unit_contact unit_rupture unit_bleeding)
+foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding unit_contact unit_rupture unit_bleeding
+    validation_viscoelastic_channel validation_long_viscoelastic_channel)
   if(TARGET ${t})
     set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()

@@ -52,6 +52,14 @@
 //   thread_neck     the same runs: relative error of the mean neck area (the least cross-section
 //                   of the thread, the neck_area probe) over t in [0.1, 0.3] s (a stretch of
 //                   10-30 mm); not in --quick.
+//   viscoelastic_channel
+//                   config/scenes/viscoelastic_channel_2d.yaml as the Oldroyd-B channel of
+//                   validation/oldroyd_b_channel.hpp (lambda = 0.5 s, mu_p / mu0 = 0.9), 4 s:
+//                   relative error of the steady mean velocity (average over t in [3, 4] s)
+//                   against the exact start-up series' average over the same samples
+//                   (~ rho g h^2 / (3 mu0)); dials of its own (channel_dials(): spacing, dt,
+//                   formulation stress | log_conformation, and numerics: the clean lattice or the
+//                   scene's particle shifting and jitter); --quick: l0 = 2 mm only.
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
@@ -93,6 +101,7 @@
 
 #include "mps_sim/scene/scene.hpp"
 #include "mps_sim/sim/simulation_run.hpp"
+#include "mps_sim/validation/oldroyd_b_channel.hpp"
 #include "mps_sim/validation/shear_wave.hpp"
 #include "scenes_dir.hpp"
 
@@ -676,6 +685,72 @@ Outcome shear_wave(const Setting& setting, Context& ctx) {
   return o;
 }
 
+// (d') The Oldroyd-B channel (viscoelastic_channel_2d.yaml through
+// OldroydBChannel::scene_overrides; validation/oldroyd_b_channel.hpp): the polymer stress beside
+// walls. The relative error of the fluid's mean velocity averaged over the steady window
+// t in [3, 4] s (sampled every 10 ms) against the series' average over the same samples. Dials
+// of its own: spacing 2, 1, 0.5 mm (10, 20, 40 rows across; dt with l0), dt at l0 = 1 mm, the
+// formulation, and the numerics (the clean lattice of the validation, or the scene file's
+// Fickian shifting on a jittered lattice).
+constexpr double kChannelDuration = 4.0, kChannelSteadyFrom = 3.0, kChannelSample = 0.01;
+
+Setting channel_setting(double spacing, double dt, const std::string& formulation, bool shifting) {
+  Setting s;
+  s.spacing = spacing;
+  s.dt = dt;
+  s.preconditioner = "jacobi";
+  s.tolerance = 1e-8;
+  s.extra = mps::OldroydBChannel{}.scene_overrides(spacing);
+  s.extra.push_back("effects[2].formulation=" + formulation);
+  if (shifting) {
+    s.extra.insert(s.extra.end(), {"shifting.method=fickian", "shifting.coefficient=0.1",
+                                   "bodies[0].jitter=0.02"});
+  }
+  return s;
+}
+
+std::vector<Setting> channel_dials() {
+  std::vector<Setting> t;
+  for (double l0 : {0.002, 0.001, 0.0005}) {
+    t.push_back(on_dial(channel_setting(l0, l0, "stress", false), "spacing", fmt(l0), l0 > 0.001));
+  }
+  for (double dt : {2e-3, 1e-3, 5e-4}) {
+    t.push_back(on_dial(channel_setting(0.001, dt, "stress", false), "dt", fmt(dt)));
+  }
+  for (const char* f : {"stress", "log_conformation"}) {
+    t.push_back(on_dial(channel_setting(0.001, 1e-3, f, false), "formulation", f));
+  }
+  t.push_back(
+      on_dial(channel_setting(0.001, 1e-3, "log_conformation", false), "numerics", "lattice"));
+  t.push_back(on_dial(channel_setting(0.001, 1e-3, "log_conformation", true), "numerics",
+                      "shifting + jitter (scene)"));
+  return t;
+}
+
+Outcome viscoelastic_channel(const Setting& setting, Context& ctx) {
+  const mps::OldroydBChannel channel;
+  double simulated = 0.0, exact = 0.0, next_sample = kChannelSteadyFrom;
+  RunHooks hooks;
+  hooks.prepare = [&](mps::World&) {
+    simulated = exact = 0.0;  // a repeated (timing) run samples again
+    next_sample = kChannelSteadyFrom;
+  };
+  hooks.watch = [&](const mps::World& w) {
+    if (w.time < next_sample - 1e-9) return;
+    simulated += mps::OldroydBChannel::mean_fluid_velocity(w);
+    exact += channel.mean_velocity(w.time);
+    next_sample += kChannelSample;
+  };
+  const Simulated s = simulate(ctx, ctx.scenes_dir + "/viscoelastic_channel_2d.yaml",
+                               setting.overrides(), kChannelDuration, hooks);
+  Outcome o = finish(s, kChannelDuration);
+  o.reference = "exact start-up series (Waters & King 1970), its mean over t in [3, 4] s (" +
+                fmt(1e3 * channel.steady_mean_velocity(), "%.4g") +
+                " mm/s steady); relative error of the simulated mean";
+  if (o.status == "ok" && exact > 0.0) o.error = std::abs(simulated / exact - 1.0);
+  return o;
+}
+
 // (e) The rising bubble (bubble_2d.yaml, section 4): its mean rise velocity over t in
 // [0.03, 0.12] s (after the start-up, before it nears the surface) and the time of its burst,
 // each against a converged run (l0 = 0.5 mm, dt = 1.25e-4 s). The chapter gives no numbers, and
@@ -957,6 +1032,8 @@ std::vector<Problem> problems() {
       {"vessel_force", jaw, &vessel_force, &vessel_dials},
       {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials},
       {"viscoelastic_shear_wave", mps::OldroydBShearWave{}.amplitude0, &shear_wave, &wave_dials},
+      {"viscoelastic_channel", mps::OldroydBChannel{}.steady_mean_velocity(), &viscoelastic_channel,
+       &channel_dials},
       {"bubble_rise", 0.2, &bubble_rise, &bubble_dials},
       {"bubble_burst", 0.2, &bubble_burst, &bubble_dials},
       {"thread_break", kThreadPull, &thread_break, &thread_dials},

@@ -15,16 +15,25 @@
 //  - stress formulation: the shift's Taylor step extrapolates each component of tau on its own,
 //    with weights of both signs; that keeps a linear field exact but not the cone of
 //    positive-definite tensors, and here c is nearly singular (least eigenvalue ~1 / tr c, c_xx up
-//    to 4000). c becomes indefinite from about 1.5 s; measured least eigenvalue -18.4 by 4 s
+//    to 4000). c becomes indefinite from about 1.5 s; measured least eigenvalue -17.7 by 4 s
 //    (seven more runs, jitter seeds 1-3 and A = 0.05-0.2: -0.12 to -542 by 4 s, or blew up, one of
 //    them). Asserted: the run fails, or some particle's c has an eigenvalue below -0.05.
 //  - log conformation: runs the 4 s; c = exp(psi) is positive definite (least eigenvalue
 //    measured 0.004); speeds stay below 0.2 m/s (twice the centreline speed without the
-//    polymer, g h^2 / (2 nu_s) = 0.1 m/s; measured 0.101, single particles); no particle lost;
-//    and against the 1D answer at t = 2 and 4 s the centreline speed and c_xx at y = +-h/2 agree
-//    within 25 % (measured 3 % / 19 % and 16 % / 5 %; the stress formulation without shifting,
-//    which stays positive definite, is 2 % / 10 % and 16 % / 6 % off: the walls' one-sided stress
-//    gradient and the first-order wall position).
+//    polymer, g h^2 / (2 nu_s) = 0.1 m/s; measured 0.102, single particles); no particle lost;
+//    and against the 1D answer at t = 2 and 4 s:
+//     - the centreline speed (the mean u_x over |y| < l0, the two middle rows, against the 1D
+//       mean over the same band): the spacing error of the walls' treatment (+0.9 % at 20 rows
+//       in validation_viscoelastic_channel; +1.0 / +1.1 % here without shifting), the 1D
+//       reference's own (below 1e-3), and what the shifting changes in the flow (measured -1.5
+//       to +0.4 % against the same run without it): measured -0.5 % / +1.5 %, tolerance 4 %;
+//     - c_xx averaged over the band 0.2 h <= |y| <= 0.8 h (six rows; the 1D faces in the same
+//       band): without shifting +0.8 % / +0.5 % (stress formulation +0.7 % / +0.9 %); with it
+//       measured -2.5 % / -13 %. The shifted arrangement gives the velocity gradient errors of
+//       its own, and at lambda = 100 s the conformation keeps all it ever got (c_xx ~ 1 +
+//       strain^2 doubles the strain's error): tolerance 20 %.
+//    Before the walls carried the polymer stress and the velocity gradient saw the no-slip
+//    mirror, the centreline speed was 3 % / 16 % off.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -49,11 +58,19 @@ constexpr double kModulus = 0.9 / kLambda;  // G = mu0 / lambda (Pa)
 constexpr double kEnd = 4.0;                // s
 const std::vector<double> kCompareAt = {2.0, 4.0};
 
-// The flow at one time: the centreline speed and c_xx half-way to the wall.
+// The flow at one time: the mean speed over the middle band |y| < l0 and the mean c_xx over the
+// band 0.2 h <= |y| <= 0.8 h.
+constexpr double kL0 = 0.001;  // the scene's spacing
 struct Sample {
   double centre_speed = 0.0;
-  double cxx_half = 0.0;
+  double cxx_band = 0.0;
 };
+bool in_centre(double y) {
+  return std::abs(y) < kL0;
+}
+bool in_band(double y) {
+  return std::abs(y) >= 0.2 * kH && std::abs(y) <= 0.8 * kH;
+}
 
 // The 1D answer (see the top of the file) at each of kCompareAt.
 std::vector<Sample> reference_1d() {
@@ -81,8 +98,15 @@ std::vector<Sample> reference_1d() {
       }
     }
     Sample s;
-    s.centre_speed = 0.5 * (u[kCells / 2 - 1] + u[kCells / 2]);
-    s.cxx_half = 1.0 + 0.5 * (txx[kCells / 4] + txx[3 * kCells / 4]) / kModulus;  // y = -+h/2
+    int n_centre = 0, n_band = 0;
+    for (int c = 0; c < kCells; ++c) {
+      if (in_centre(-kH + (c + 0.5) * dy)) s.centre_speed += u[c], ++n_centre;
+    }
+    for (int f = 0; f <= kCells; ++f) {
+      if (in_band(-kH + f * dy)) s.cxx_band += 1.0 + txx[f] / kModulus, ++n_band;
+    }
+    s.centre_speed /= n_centre;
+    s.cxx_band /= n_band;
     out.push_back(s);
   }
   return out;
@@ -98,21 +122,19 @@ struct Outcome {
   std::vector<Sample> at;  // at kCompareAt
 };
 
-// The particle-row means of u_x at y = 0 and of c_xx at y = +-h/2 (within l0 / 2).
+// The particles' mean u_x over the middle band and mean c_xx over the band (see Sample).
 Sample measure(const mps::World& w) {
   const auto& p = w.particles;
   const auto& tau_xx = p.scalar_field("tau_xx");
   double u = 0.0, cxx = 0.0;
-  int n_centre = 0, n_half = 0;
+  int n_centre = 0, n_band = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != mps::ParticleKind::Fluid) continue;
     const double y = p.position[i].y();
-    if (std::abs(y) < 0.5 * w.spacing) u += p.velocity[i].x(), ++n_centre;
-    if (std::abs(std::abs(y) - 0.5 * kH) < 0.5 * w.spacing) {
-      cxx += 1.0 + tau_xx[i] / kModulus, ++n_half;
-    }
+    if (in_centre(y)) u += p.velocity[i].x(), ++n_centre;
+    if (in_band(y)) cxx += 1.0 + tau_xx[i] / kModulus, ++n_band;
   }
-  return {n_centre ? u / n_centre : 0.0, n_half ? cxx / n_half : 0.0};
+  return {n_centre ? u / n_centre : 0.0, n_band ? cxx / n_band : 0.0};
 }
 
 double least_eigenvalue(mps::World& w) {
@@ -178,11 +200,11 @@ TEST(ViscoelasticChannel, OnlyTheLogConformationKeepsThePolymerPositiveDefinite)
   EXPECT_GT(log.least_eigenvalue, 0.0) << "exp(psi) must be positive definite";
   ASSERT_EQ(log.at.size(), kCompareAt.size());
   for (std::size_t k = 0; k < kCompareAt.size(); ++k) {
-    std::printf("t = %.1f s: centreline %.4f m/s (1D %.4f), c_xx(h/2) %.1f (1D %.1f)\n",
-                kCompareAt[k], log.at[k].centre_speed, exact[k].centre_speed, log.at[k].cxx_half,
-                exact[k].cxx_half);
-    EXPECT_NEAR(log.at[k].centre_speed, exact[k].centre_speed, 0.25 * exact[k].centre_speed);
-    EXPECT_NEAR(log.at[k].cxx_half, exact[k].cxx_half, 0.25 * exact[k].cxx_half);
+    std::printf("t = %.1f s: centreline %.4f m/s (1D %.4f), band c_xx %.1f (1D %.1f)\n",
+                kCompareAt[k], log.at[k].centre_speed, exact[k].centre_speed, log.at[k].cxx_band,
+                exact[k].cxx_band);
+    EXPECT_NEAR(log.at[k].centre_speed, exact[k].centre_speed, 0.04 * exact[k].centre_speed);
+    EXPECT_NEAR(log.at[k].cxx_band, exact[k].cxx_band, 0.2 * exact[k].cxx_band);
   }
 
   const Outcome stress = run("stress");

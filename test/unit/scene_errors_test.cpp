@@ -149,6 +149,10 @@ TEST(SceneErrors, ViscoelasticValues) {
                          "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
                          "polymer_viscosity: 1.0, velocity_gradient: exact}"),
                "bad.yaml:13: effects[0].velocity_gradient", "expected mps or renormalised");
+  expect_error(with_line(13,
+                         "  - {type: viscoelasticity, model: ucm, relaxation_time: 0.1, "
+                         "polymer_viscosity: 1.0, stress_divergence: symmetric}"),
+               "bad.yaml:13: effects[0].stress_divergence", "expected mps or renormalised");
 }
 
 TEST(SceneErrors, ShiftingAndJitterValues) {

@@ -63,7 +63,7 @@ std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, Wo
   const auto operator_choice = [&](const char* key) {
     const std::string v = params.text(key, "renormalised");
     if (v != "mps" && v != "renormalised") {
-      params.fail(key, "expected renormalised or mps (got '" + v + "')");
+      params.fail(key, "expected mps or renormalised (got '" + v + "')");
     }
     return v == "renormalised";
   };
