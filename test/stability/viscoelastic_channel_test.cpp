@@ -26,7 +26,7 @@
 //       mean over the same band): the spacing error of the walls' treatment (+0.9 % at 20 rows
 //       in validation_viscoelastic_channel; +1.0 / +1.1 % here without shifting), the 1D
 //       reference's own (below 1e-3), and what the shifting changes in the flow (measured -1.5
-//       to +0.4 % against the same run without it): measured -0.5 % / +1.5 %, tolerance 4 %;
+//       to +0.4 % against the same run without it): measured -0.5 % / +1.6 %, tolerance 4 %;
 //     - c_xx averaged over the band 0.2 h <= |y| <= 0.8 h (six rows; the 1D faces in the same
 //       band): without shifting +0.8 % / +0.5 % (stress formulation +0.7 % / +0.9 %); with it
 //       measured -2.5 % / -13 %. The shifted arrangement gives the velocity gradient errors of

@@ -16,6 +16,8 @@ namespace mps {
 namespace {
 constexpr int kRow[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
+// A neighbourhood whose number density is below this share of n0 has a free surface in it.
+constexpr double kFullNeighbourhood = 0.9;
 }  // namespace
 
 std::unique_ptr<Effect> ViscoelasticStress::create(const ParamReader& params, World& world) {
@@ -185,9 +187,15 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
         artificial_force += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
       }
     }
+    // On a free surface the neighbourhood, walls and tools included, is about half empty: its
+    // number density sum_j w_ij = tr(m) is 0.68 n0 on a flat lattice surface, 0.99 n0 a layer
+    // below, and within 2 % of n0 on a sheared lattice.
+    const bool on_free_surface = m.trace() < kFullNeighbourhood * w.reference.n0_gradient;
     const Vec3 div =
-        coef * artificial_force + stress_divergence(dtau, m, m_carriers, coef, w.dimension());
-    // = sum_j (tau_i + tau_j) e_ij: the jump to the empty side's zero stress
+        coef * artificial_force + stress_divergence(dtau, m, m_carriers, coef, w.dimension(),
+                                                    renormalised_divergence_ && !on_free_surface);
+    // surface_traction: true, the symmetric form: d/n0 sum_j (tau_i + tau_j) e_ij is the
+    // difference form plus d/n0 2 tau_i sum_j e_ij, the jump to the empty side's zero stress.
     const Vec3 jump_to_empty = symmetric ? Vec3(2.0 * coef * tau_[i] * occupied) : Vec3::Zero();
     if (pressure) (*surface_pressure)[i] = normal_stress(i, occupied, bound, w.dimension());
     Mat3 inverse;
@@ -220,27 +228,31 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
 // one-sided the neighbourhood). Counted as tau_j = tau_i instead (no jump: a zero normal
 // gradient), a wall would leave a particle beside it only the fluid side's share of the stress
 // gradient, about half in the first layer: the first layers would pass on too little of the wall
-// shear stress, the channel's flux would be too large by O(l0 / h) (+14 % in the 20-particle
-// Oldroyd-B channel at steady state, the polymer 90 % of the viscosity), and the polymer would
-// seem less viscous than it is.
-//  - renormalised: div tau_a = sum_b (grad tau)_ab,b = sum_b sum_c dtau[c]_ab (M_carriers^-1)_cb.
-//    The wall particles' extension is then implied (their sum over the carriers' gradient adds
-//    nothing the gradient does not already say), and so is the free surface's: the empty space
-//    carries the extension too.
-//  - mps: the plain d/n0 sum over the carriers (exact on a full lattice only: on a sheared one,
-//    the rows of a channel flow sliding past each other, it is a few % short) plus the walls'
-//    pairs, sum_j (grad tau)_i r_ij e_ij = dtau M_carriers^-1 M_walls, M_walls over every
-//    neighbour that carries no stress; the empty space beyond a free surface counts as tau_i.
+// shear stress, and a channel's flux would be too large by O(l0 / h), as if the polymer were
+// less viscous than it is. (With this and the velocity gradient's wall error, the 20-row
+// Oldroyd-B channel of validation_viscoelastic_channel, the polymer 90 % of the viscosity,
+// flowed 18 % too fast on its lattice; with the scene's particle shifting, 19-31 %.)
+//  - renormalised (stress_divergence: renormalised, away from free surfaces): div tau_a =
+//    sum_b (grad tau)_ab,b = sum_b sum_c dtau[c]_ab (M_carriers^-1)_cb. The wall particles'
+//    extension is then implied: their pairs would add nothing the gradient does not already say.
+//  - plain (stress_divergence: mps, and on a free surface, where the number density of every
+//    neighbour, walls included, is below 0.9 n0): the d/n0 sum over the carriers (exact on a full
+//    lattice only: on a sheared one, the rows of a channel flow sliding past each other, it is a
+//    few % short) plus the walls' pairs, sum_j (grad tau)_i r_ij e_ij = dtau M_carriers^-1 M_walls,
+//    M_walls over every neighbour that carries no stress. The empty space beyond a free surface
+//    counts as tau_i, the zero normal gradient that the surface_traction options build on (the
+//    header). The renormalised form there would extend the stress into the empty space from a
+//    one-sided neighbourhood: on the spinnability thread, with the renormalised velocity gradient,
+//    a surface particle was thrown out of the scene before the break.
 // Where M_carriers is ill-posed (a thread one or two particles across) the plain sum over the
 // carriers stands alone.
 Vec3 ViscoelasticStress::stress_divergence(const std::array<Mat3, 3>& dtau, const Mat3& m_all,
-                                           const Mat3& m_carriers, double coef,
-                                           int dimension) const {
+                                           const Mat3& m_carriers, double coef, int dimension,
+                                           bool renormalised) {
   Mat3 inverse;
   Mat3 k = coef * Mat3::Identity();  // div tau_a = sum_b sum_c dtau[c]_ab k_cb
   if (invert_renormalisation(m_carriers, dimension, inverse)) {
-    k = renormalised_divergence_ ? inverse
-                                 : Mat3(coef * (Mat3::Identity() + inverse * (m_all - m_carriers)));
+    k = renormalised ? inverse : Mat3(coef * (Mat3::Identity() + inverse * (m_all - m_carriers)));
   }
   Vec3 div = Vec3::Zero();
   for (int b = 0; b < 3; ++b) {
