@@ -5,8 +5,9 @@
 // oscillates (elastic shear wave, period 2.3 s) instead of decaying monotonically as a
 // Newtonian fluid of the same viscosity would: the test also checks that A changes sign.
 // Tolerance: 40 particles per wavelength; the MPS gradient and Laplacian of a sine on the
-// lattice are within about 1 % of the exact ones, and A(t) stays within 1.0 % of A(0) of the
-// exact curve over two seconds (measured, printed); it must stay within 3 %. The same holds in
+// lattice are within about 1 % of the exact ones, and A(t) stays within 0.63 % of A(0) of the
+// exact curve over two seconds (measured, printed; 1.0 % with the plain operators,
+// velocity_gradient and stress_divergence: mps); it must stay within 3 %. The same holds in
 // the log-conformation formulation (the same ODE in other variables).
 #include <gtest/gtest.h>
 

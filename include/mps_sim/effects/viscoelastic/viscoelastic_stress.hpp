@@ -34,42 +34,43 @@
 // number; tau_v is derived from it every step), velocity_gradient and stress_divergence
 // (renormalised | mps, see above), surface_traction (default false, see below).
 // Free surfaces: a particle on a free surface (the number density of its neighbours, walls and
-// tools included, below 0.9 n0) takes the plain difference form, sum_j (tau_j - tau_i) e_ij, which
-// treats the empty space beyond the surface as if it carried tau_i (zero normal gradient): by
-// default (surface_traction: false) a surface particle feels no pull from the stress of its
+// tools included, below 0.9 n0) takes the plain difference form, sum_j (tau_j - tau_i) e_ij,
+// which treats the empty space beyond the surface as if it carried tau_i (zero normal gradient):
+// by default (surface_traction: false) a surface particle feels no pull from the stress of its
 // neighbours, so a stretched thread transmits no tension across a gap that opens between
-// particle layers. With surface_traction: true the empty space carries no stress (the traction-free
-// surface of the continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric form (each
-// pair's forces are equal and opposite), i.e. the difference form (as above, walls, tools and their
-// inner particles carrying the extended stress) plus d/n0 2 tau_i sum_j e_ij over every particle j.
-// The second sum is zero inside a full neighbourhood; at a surface it is -n delta, and the factor 2
-// adds the half of the stress jump that the empty side, which has no particles, would contribute:
-// the end of a block in tension T is pulled inward by T per area
-// (unit_viscoelastic_surface_traction; with factor 1: T / 2). A particle at the end of a stretched
-// thread is pulled back along it. surface_traction: pressure keeps the difference form and holds
-// each free-surface particle's pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if
-// surface tension is on): the normal part of the traction-free condition (-p I + tau).n = -gamma
-// kappa n, n the outward normal, set on the surface the way the Laplace pressure is (the field
-// kPolymerSurfacePressure, which the pressure equation adds to kSurfacePressure; the Stepper's
-// capillary pressure carries it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over
-// every neighbour (dummies too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij
-// / r_ij) n is undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal
-// stress is not included, and the tangential part of the condition is left to the difference form
-// (no jump). Where the free surface meets a wall, the wall and tool particles outside the pressure
-// equation take the weight-averaged n.tau.n of their polymer neighbours as their prescribed
-// pressure (wall_surface_pressure: true, the default; false gives them 0, which pulls the fluid's
-// contact line into the wall: see wall_surface_pressure in the .cpp). artificial_stress: eps
-// (default 0: none). The symmetric form attracts two particles that a tensile stress pulls apart
-// the more, the closer they are (its pair force grows with the weight): the tensile instability of
-// particle methods (Swegle et al. 1995). In the spinnability scene's free surface, where no
-// pressure resists it, the two middle layers of a slowly stretched thread pair up across its middle
-// plane (0.42 l0 apart at 0.17 s of the 0.018 m/s pull) until the run blows up. With eps > 0,
-// Monaghan's artificial stress (2000; Gray, Monaghan & Swift 2001) adds to each pair of
-// stress-carrying particles a repulsion f^4 (R_i + R_j) e_ij, f = w(r_ij) / w(l0), R_i = -eps times
-// the tensile part of tau_i (its positive principal stresses with their directions): it falls off
-// fast beyond l0 and grows fast below (f^4 = 71 at 0.5 l0). Time step: the polymer's stress waves,
-// dt <= 0.5 l0 / sqrt((mu0 / lambda + |tau|max) / rho) (a stretched polymer stiffens with its
-// tension), and 0.5 lambda.
+// particle layers. With surface_traction: true the empty space carries no stress (the
+// traction-free surface of the continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric
+// form (each pair's forces are equal and opposite), i.e. the difference form (walls, tools and
+// their inner particles carrying the extended stress) plus 2 tau_i sum_j e_ij over every
+// particle j. The second sum is zero inside a full neighbourhood; at a surface it is -n delta,
+// and the factor 2 adds the half of the stress jump that the empty side, which has no particles,
+// would contribute: the end of a block in tension T is pulled inward by T per area
+// (unit_viscoelastic_surface_traction; with factor 1: T / 2). A particle at the end of a
+// stretched thread is pulled back along it.
+// surface_traction: pressure keeps the difference form and holds each free-surface particle's
+// pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if surface tension is on): the
+// normal part of the traction-free condition (-p I + tau).n = -gamma kappa n, n the outward
+// normal, set on the surface the way the Laplace pressure is (the field kPolymerSurfacePressure,
+// which the pressure equation adds to kSurfacePressure; the Stepper's capillary pressure carries
+// it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour (dummies
+// too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
+// undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
+// included, and the tangential part of the condition is left to the difference form (no jump).
+// Where the free surface meets a wall, the wall and tool particles outside the pressure equation
+// take the weight-averaged n.tau.n of their polymer neighbours as their prescribed pressure
+// (wall_surface_pressure: true, the default; false gives them 0, which pulls the fluid's contact
+// line into the wall: see wall_surface_pressure in the .cpp).
+// artificial_stress: eps (default 0: none). The symmetric form attracts two particles that a
+// tensile stress pulls apart the more, the closer they are (its pair force grows with the weight):
+// the tensile instability of particle methods (Swegle et al. 1995). In the spinnability scene's
+// free surface, where no pressure resists it, the two middle layers of a slowly stretched thread
+// pair up across its middle plane (0.42 l0 apart at 0.17 s of the 0.018 m/s pull) until the run
+// blows up. With eps > 0, Monaghan's artificial stress (2000; Gray, Monaghan & Swift 2001) adds
+// to each pair of stress-carrying particles a repulsion f^4 (R_i + R_j) e_ij, f = w(r_ij) / w(l0),
+// R_i = -eps times the tensile part of tau_i (its positive principal stresses with their
+// directions): it falls off fast beyond l0 and grows fast below (f^4 = 71 at 0.5 l0).
+// Time step: the polymer's stress waves, dt <= 0.5 l0 / sqrt((mu0 / lambda + |tau|max) / rho)
+// (a stretched polymer stiffens with its tension), and 0.5 lambda.
 #include <array>
 #include <memory>
 #include <vector>
