@@ -37,7 +37,7 @@ function(mps_add_test name label)
     return()  # catkin already warned that gtest is missing
   endif()
   # catkin links GTest::gtest with the plain signature, so the plain signature is used here too.
-  target_link_libraries(${name} mps_core GTest::gtest_main)
+  target_link_libraries(${name} mps_app GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${name}
@@ -45,6 +45,23 @@ function(mps_add_test name label)
 endfunction()
 
 # ---- unit: small, fast checks of one piece each against an independent answer ------------------
+# The layers point down only (docs/architecture.md): no include of a layer above or beside.
+add_test(NAME unit_layers
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+# The check itself fails on a tree whose core/ includes sim/.
+add_test(NAME unit_layers_catches_upward
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/layers/check_layers.py
+          ${PROJECT_SOURCE_DIR}/test/layers/upward_include)
+set_tests_properties(unit_layers unit_layers_catches_upward PROPERTIES LABELS "unit" TIMEOUT 60)
+set_tests_properties(unit_layers_catches_upward PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/upward.hpp: core/ includes mps_sim/sim/")
+# docs/scene-reference.md is what `mps_run --scene-reference` prints from the key tables.
+add_test(NAME unit_scene_reference
+  COMMAND ${CMAKE_COMMAND} -DMPS_RUN=$<TARGET_FILE:mps_run>
+          -DPAGE=${PROJECT_SOURCE_DIR}/docs/scene-reference.md
+          -DOUT=${CMAKE_BINARY_DIR}/scene-reference.md
+          -P ${PROJECT_SOURCE_DIR}/test/docs/check_scene_reference.cmake)
+set_tests_properties(unit_scene_reference PROPERTIES LABELS "unit" TIMEOUT 60)
 mps_add_test(unit_neighbor_search unit test/unit/neighbor_search_test.cpp TIMEOUT 60)
 mps_add_test(unit_reference_density unit test/unit/reference_density_test.cpp TIMEOUT 60)
 mps_add_test(unit_operators unit test/unit/operators_test.cpp TIMEOUT 60)
@@ -156,8 +173,7 @@ mps_add_rostest(ros_bad_input_test test/ros/bad_input.test test/ros/bad_input_te
 mps_add_rostest(ros_cut_test test/ros/cut.test test/ros/cut_test.cpp TIMEOUT 180)
 
 # Every launch file parses and names existing packages and executables (roslaunch-check, no
-# roscore; scene.launch's required `scene` arg may stay unset). USE_TEST_DEPENDENCIES: rosbag
-# is only a test_depend in package.xml so far (the launch files run it: it should be an exec_depend).
+# roscore; scene.launch's required `scene` arg may stay unset).
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch IGNORE_UNSET_ARGS USE_TEST_DEPENDENCIES DEPENDENCIES mps_sim_node)
 set_tests_properties(_ctest_${PROJECT_NAME}_roslaunch-check_launch PROPERTIES LABELS "ros" TIMEOUT 60)
@@ -188,3 +204,9 @@ add_test(NAME accuracy_quick
           --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
 set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
   ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# ---- docs: every table of results in README.md and docs/*.md is what scripts/docs_tables.py makes
+# from its result file in docs/ (label unit: no simulation, a fraction of a second) -------------
+add_test(NAME docs_tables_fresh
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --check)
+set_tests_properties(docs_tables_fresh PROPERTIES LABELS "unit" TIMEOUT 60)

@@ -1,4 +1,4 @@
-// mps_accuracy: what accuracy costs in time (DESIGN.md section 8).
+// mps_accuracy: what accuracy costs in time (docs/validation.md).
 //
 //   mps_accuracy [--quick] [--out DIR] [--problem NAME]... [--threads N] [--scenes-dir DIR]
 //                [--list]
@@ -7,7 +7,7 @@
 // (problem, dial setting):
 //   problem, dial, value, solver, tolerance, spacing, dt, courant, error, error_reference,
 //   wall_time_per_sim_second, particles, cpu_time_per_sim_second, status
-// scripts/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
+// scripts/figures/plot_accuracy.py turns it into error-vs-cost plots with the Pareto front.
 //
 //   * error_reference says what the error is measured against (and its unit).
 //   * wall_time_per_sim_second = wall seconds of stepping (probe sampling excluded, no files are
@@ -54,7 +54,7 @@
 //                   10-30 mm); not in --quick.
 //   viscoelastic_channel
 //                   config/scenes/viscoelastic_channel_2d.yaml as the Oldroyd-B channel of
-//                   validation/oldroyd_b_channel.hpp (lambda = 0.5 s, mu_p / mu0 = 0.9), 4 s:
+//                   app/oldroyd_b_channel.hpp (lambda = 0.5 s, mu_p / mu0 = 0.9), 4 s:
 //                   relative error of the steady mean velocity (average over t in [3, 4] s)
 //                   against the exact start-up series' average over the same samples
 //                   (~ rho g h^2 / (3 mu0)); dials of its own (channel_dials(): spacing, dt,
@@ -77,7 +77,7 @@
 //              0.01 density, Tanaka & Masunaga 2010), the occupancy surface detector, Fickian
 //              particle shifting (Lind et al. 2012, coefficient 0.1)
 // There are no float rows: the engine computes in double only (single-precision elastic F and P
-// were tried, gained nothing measurable and broke Newton's third law, README).
+// were tried, gained nothing measurable and broke Newton's third law in unit_contact).
 // --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
 // shared with the full run through the cache.
 #include <omp.h>
@@ -99,10 +99,10 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/app/oldroyd_b_channel.hpp"
+#include "mps_sim/app/shear_wave.hpp"
+#include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/sim/simulation_run.hpp"
-#include "mps_sim/validation/oldroyd_b_channel.hpp"
-#include "mps_sim/validation/shear_wave.hpp"
 #include "scenes_dir.hpp"
 
 namespace {
@@ -625,7 +625,7 @@ Outcome vessel_deflection(const Setting& s, Context& ctx) {
   return vessel_section(s, ctx, false);
 }
 
-// (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; validation/shear_wave.hpp):
+// (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; app/shear_wave.hpp):
 // the largest |A - A_exact| / A0 over t in [0, 2] s, sampled every 0.25 s. Dials of its own:
 // spacing (dt fixed: the wave is slow), dt, and the formulation of the polymer stress, whose
 // cost is the point of that dial.
@@ -686,7 +686,7 @@ Outcome shear_wave(const Setting& setting, Context& ctx) {
 }
 
 // (d') The Oldroyd-B channel (viscoelastic_channel_2d.yaml through
-// OldroydBChannel::scene_overrides; validation/oldroyd_b_channel.hpp): the polymer stress beside
+// OldroydBChannel::scene_overrides; app/oldroyd_b_channel.hpp): the polymer stress beside
 // walls. The relative error of the fluid's mean velocity averaged over the steady window
 // t in [3, 4] s (sampled every 10 ms) against the series' average over the same samples. Dials
 // of its own: spacing 2, 1, 0.5 mm (10, 20, 40 rows across; dt with l0), dt at l0 = 1 mm, the

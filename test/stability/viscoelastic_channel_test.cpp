@@ -32,8 +32,8 @@
 //       measured -2.5 % / -13 %. The shifted arrangement gives the velocity gradient errors of
 //       its own, and at lambda = 100 s the conformation keeps all it ever got (c_xx ~ 1 +
 //       strain^2 doubles the strain's error): tolerance 20 %.
-//    Before the walls carried the polymer stress and the velocity gradient saw the no-slip
-//    mirror, the centreline speed was 3 % / 16 % off.
+//    With walls that carry no polymer stress and the walls' own velocity in the velocity
+//    gradient (no mirror), the centreline speed is 3 % / 16 % off.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -43,8 +43,8 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// The exact start-up series of an Oldroyd-B channel flow (validation/oldroyd_b_channel.hpp,
+// The exact start-up series of an Oldroyd-B channel flow (app/oldroyd_b_channel.hpp,
 // Waters & King 1970) against an independent 1D finite-difference integration of the same
 // first-order system,
 //     rho u_t = rho g + mu_s u_yy + d tau / dy,    lambda tau_t = mu_p u_y - tau,
@@ -17,7 +17,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "mps_sim/validation/oldroyd_b_channel.hpp"
+#include "mps_sim/app/oldroyd_b_channel.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
 #include "mps_sim/mps/operators.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace mps::test {
@@ -16,7 +16,7 @@ namespace mps::test {
 inline constexpr double kL0 = 0.001, kT = 200.0, kRho = 1000.0;
 inline constexpr double kWidth = 0.03, kHeight = 0.01;
 
-// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: true"),
+// The block; `options` are more keys of the viscoelasticity effect ("surface_traction: symmetric"),
 // `scene_keys` more top-level lines of the scene ("pressure: {compressibility: 0.0}").
 inline Scene tensioned_polymer_block(const std::string& options,
                                      const std::string& scene_keys = "") {

@@ -1,4 +1,4 @@
-// Rupture and bleeding (issue 5) on config/scenes/vessel_cut_2d.yaml: the blood-filled elastic
+// Rupture and bleeding on config/scenes/vessel_cut_2d.yaml: the blood-filled elastic
 // ring on its support, squeezed by the jaw to a depth and held, cut through its side at t = 0.05 s
 // during the hold.
 //  - "Blood inside an intact, pressurised vessel never leaks": at the deepest squeeze, without the
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "mps_sim/effects/bleeding.hpp"
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
 namespace {
@@ -101,7 +101,8 @@ TEST(VesselBleeding, CutBleedsFasterAtHigherPressure) {
   for (std::size_t k = 0; k < runs.size(); ++k) {
     EXPECT_EQ(runs[k].leaked_at_cut, 0.0) << "leaked before the cut, depth " << depths[k];
   }
-  // Measured (1 mm spacing): 39 Pa, 2.0 kPa, 2.9 kPa; 0, 5e-4, 1.75e-3 m^2/s.
+  // Measured (1 mm spacing, one thread): 50 Pa, 1.15 kPa, 3.27 kPa; 0, 7.5e-4, 1.55e-3 m^2/s
+  // (scripts/bleeding_table.py writes them to docs/vessel_bleeding.csv).
   for (std::size_t k = 1; k < runs.size(); ++k) {
     EXPECT_GT(runs[k].pressure, 1.2 * runs[k - 1].pressure) << "depth " << depths[k];
   }

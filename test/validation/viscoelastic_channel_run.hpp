@@ -1,6 +1,6 @@
 #pragma once
 // A run of config/scenes/viscoelastic_channel_2d.yaml as the Oldroyd-B channel of
-// validation/oldroyd_b_channel.hpp (or with further overrides, another model in the same
+// app/oldroyd_b_channel.hpp (or with further overrides, another model in the same
 // channel), sampled for validation_viscoelastic_channel and its long companion: the fluid's mean
 // velocity every kSample seconds, and over the steady window [kSteadyFrom, kEnd] the time
 // averages of the mean velocity and of the first normal stress difference at the walls.
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/app/oldroyd_b_channel.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/validation/oldroyd_b_channel.hpp"
 
 namespace mps::test {
 

@@ -5,7 +5,7 @@
 // lambda = 0.5 s, no particle shifting, no jitter), run for 4 s.
 // Independent answers:
 //  - Oldroyd-B (UCM polymer + the solvent): the exact series of Waters & King (1970) for the
-//    start-up (validation/oldroyd_b_channel.hpp, itself checked against a finite-difference
+//    start-up (app/oldroyd_b_channel.hpp, itself checked against a finite-difference
 //    integration in unit_oldroyd_b_channel_series); steady state the Newtonian profile of
 //    mu0 = mu_s + mu_p, mean rho g h^2 / (3 mu0) = 6.667 mm/s, and N1 = 2 lambda mu_p gamma^2 at
 //    the wall, gamma = rho g h / mu0 = 2 1/s: 3.6 Pa;
@@ -43,9 +43,10 @@
 //    sheared lattice has a small component along the flow (+1.7 % with the plain gradient
 //    instead of the minimum form); the reference's own error is below 1e-5 (2000 Simpson
 //    intervals, bisection to 1e-12): tolerance 3 %.
-// Before the walls carried the polymer stress into div tau and gave the velocity gradient its
-// no-slip mirror, and before both operators were renormalised, this channel flowed 19-31 % too
-// fast at l0 = 1 mm (12 % at 0.5 mm), as if the polymer were that much less viscous.
+// With walls that carry no polymer stress into div tau (tau_j = tau_i), the walls' own velocity
+// in the velocity gradient instead of the no-slip mirror, and the plain operators, this channel
+// flows 19-31 % too fast at l0 = 1 mm (12 % at 0.5 mm), as if the polymer were that much less
+// viscous.
 #include <gtest/gtest.h>
 
 #include <algorithm>

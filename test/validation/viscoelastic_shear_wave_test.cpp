@@ -1,7 +1,7 @@
 // The viscoelastic effect in a particle flow: a decaying shear wave u_x = A(t) sin(k y) in a
 // periodic box of an Oldroyd-B fluid (UCM polymer stress + Newtonian solvent;
 // config/scenes/viscoelastic_shear_wave_2d.yaml). The independent answer is the wave's exact
-// 2x2 ODE (validation/shear_wave.hpp), integrated finely. With lambda = 0.5 s the wave
+// 2x2 ODE (app/shear_wave.hpp), integrated finely. With lambda = 0.5 s the wave
 // oscillates (elastic shear wave, period 2.3 s) instead of decaying monotonically as a
 // Newtonian fluid of the same viscosity would: the test also checks that A changes sign.
 // Tolerance: 40 particles per wavelength; the MPS gradient and Laplacian of a sine on the
@@ -14,9 +14,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mps_sim/effects/effect_registry.hpp"
+#include "mps_sim/app/shear_wave.hpp"
+#include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
-#include "mps_sim/validation/shear_wave.hpp"
 
 namespace {
 

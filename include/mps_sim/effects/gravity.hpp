@@ -3,19 +3,21 @@
 #include <memory>
 
 #include "mps_sim/effects/effect.hpp"
-#include "mps_sim/scene/param_reader.hpp"
 
 namespace mps {
 
 class Gravity : public Effect {
  public:
-  explicit Gravity(const Vec3& g) : g_(g) {}
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
+  struct Settings {
+    Vec3 g = Vec3::Zero();  // m/s^2
+  };
+  explicit Gravity(const Settings& settings) : g_(settings.g) {}
 
   std::string name() const override { return "gravity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
   void add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) override;
   const Vec3& g() const { return g_; }
+  Vec3 uniform_acceleration() const override { return g_; }
 
  private:
   Vec3 g_;

@@ -9,11 +9,11 @@
 
 #include <string>
 
+#include "mps_sim/core/material.hpp"
+#include "mps_sim/core/pose.hpp"
+#include "mps_sim/core/tool_set.hpp"
+#include "mps_sim/core/world.hpp"
 #include "mps_sim/io/particle_surface.hpp"
-#include "mps_sim/sim/material.hpp"
-#include "mps_sim/sim/pose.hpp"
-#include "mps_sim/sim/tool_set.hpp"
-#include "mps_sim/sim/world.hpp"
 
 namespace mps_sim {
 
@@ -26,7 +26,7 @@ geometry_msgs::Wrench to_msg(const mps::Wrench& wrench);
 // Which particles a cloud holds: fluid (blood), fixed walls, tools, elastic solids (vessel).
 enum class CloudKind { Fluid, Solid, Tools, Elastic };
 
-// Fills a PointCloud2 (x, y, z float32 + per-kind fields, see README) with the particles of kind.
+// Fills a PointCloud2 (x, y, z float32 + per-kind fields, docs/ros.md) with the particles of kind.
 void fill_cloud(const mps::World& world, CloudKind kind, sensor_msgs::PointCloud2& cloud);
 
 // A display surface as a TRIANGLE_LIST marker (ns, id 0, ADD) in header's frame: three points per

@@ -7,9 +7,10 @@
 //    e_ij = w_ij r_ij / r_ij^2, over every neighbour: times M_i^-1, M_i = sum_j w_ij r_ij r_ij^T /
 //    r_ij^2 (velocity_gradient: renormalised, the default; renormalisation.hpp), exact for a
 //    linear velocity however few or irregular the neighbours, or times d / n0 (velocity_gradient:
-//    mps, Eq. 19), exact on a full lattice only. Wall, tool and dummy neighbours take the no-slip
-//    mirror of i's velocity (no_slip_mirror.hpp), as in the solvent's Laplacian, so that the
-//    shear flow beside a wall is seen whole.
+//    mps, Eq. 19), exact on a full lattice only (in a thread a few particles across the plain
+//    gradient sees a fraction of the strain rate: unit_viscoelastic_velocity_gradient). Wall,
+//    tool and dummy neighbours take the no-slip mirror of i's velocity (no_slip_mirror.hpp), as
+//    in the solvent's Laplacian, so that the shear flow beside a wall is seen whole.
 //  - tau_v at i advances by RK4 steps of the model's ODE with L_i held over the step, as many as
 //    keep |L_i| h <= 0.5 (one while the flow is smooth); a state that comes out non-finite is
 //    kept, so that the Stepper's checks see it and roll the step back or report it.
@@ -32,13 +33,13 @@
 // stands) or log_conformation (log_conformation.hpp: psi = log(I + tau/G) is integrated and kept
 // in the fields psi_xx..psi_yz, so the conformation stays positive definite at any Weissenberg
 // number; tau_v is derived from it every step), velocity_gradient and stress_divergence
-// (renormalised | mps, see above), surface_traction (default false, see below).
+// (renormalised | mps, see above), surface_traction (default none, see below).
 // Free surfaces: a particle on a free surface (the number density of its neighbours, walls and
 // tools included, below 0.9 n0) takes the plain difference form, sum_j (tau_j - tau_i) e_ij,
 // which treats the empty space beyond the surface as if it carried tau_i (zero normal gradient):
-// by default (surface_traction: false) a surface particle feels no pull from the stress of its
+// by default (surface_traction: none) a surface particle feels no pull from the stress of its
 // neighbours, so a stretched thread transmits no tension across a gap that opens between
-// particle layers. With surface_traction: true the empty space carries no stress (the
+// particle layers. With surface_traction: symmetric the empty space carries no stress (the
 // traction-free surface of the continuum): div tau_i = sum_j (tau_i + tau_j) e_ij, the symmetric
 // form (each pair's forces are equal and opposite), i.e. the difference form (walls, tools and
 // their inner particles carrying the extended stress) plus 2 tau_i sum_j e_ij over every
@@ -51,9 +52,9 @@
 // pressure at p = n.tau_i.n instead (plus Laplace's gamma kappa, if surface tension is on): the
 // normal part of the traction-free condition (-p I + tau).n = -gamma kappa n, n the outward
 // normal, set on the surface the way the Laplace pressure is (the field kPolymerSurfacePressure,
-// which the pressure equation adds to kSurfacePressure; the Stepper's capillary pressure carries
-// it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour (dummies
-// too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
+// which the pressure equation adds to surface tension's; the projection's capillary pressure
+// carries it inside). n = s / |s|, s = sum_j (x_i - x_j) w_ij / r_ij^2 over every neighbour
+// (dummies too); where the neighbourhood is nearly symmetric (|s| < 0.1 sum_j w_ij / r_ij) n is
 // undefined and the mean normal stress tr(tau) / d stands in. The solvent's normal stress is not
 // included, and the tangential part of the condition is left to the difference form (no jump).
 // Where the free surface meets a wall, the wall and tool particles outside the pressure equation
@@ -77,7 +78,7 @@
 
 #include "mps_sim/effects/effect.hpp"
 #include "mps_sim/effects/viscoelastic/constitutive_model.hpp"
-#include "mps_sim/scene/param_reader.hpp"
+#include "mps_sim/pressure/capillary_pressure.hpp"
 
 namespace mps {
 
@@ -89,16 +90,44 @@ class ViscoelasticStress : public Effect {
   // The same for psi = log c in the log-conformation formulation.
   static constexpr const char* kLogFields[6] = {"psi_xx", "psi_yy", "psi_zz",
                                                 "psi_xy", "psi_xz", "psi_yz"};
+  // Field of the polymer surface pressure n.tau.n (surface_traction: pressure), the normal stress
+  // a free-surface particle's pressure must balance for the traction-free surface
+  // (-p I + tau).n = 0 (Pa): a prescribed surface pressure (pressure/capillary_pressure.hpp).
+  static constexpr const char* kPolymerSurfacePressure = "polymer_surface_pressure";
   enum class Formulation { Stress, LogConformation };
-  // The free surface: none (difference form), symmetric (surface_traction: true), or the
+  // The free surface: none (difference form), symmetric (surface_traction: symmetric), or the
   // pressure n.tau.n held on it (surface_traction: pressure).
   enum class SurfaceTraction { None, Symmetric, Pressure };
+  enum class Model { UpperConvectedMaxwell, Giesekus, Larson, PhanThienTanner };
+  // An operator of the effect (the velocity gradient L, the stress divergence div tau): the plain
+  // MPS sum, or renormalised (see the header comment).
+  enum class Operator { Mps, Renormalised };
+
+  struct Settings {
+    Model model = Model::UpperConvectedMaxwell;
+    double relaxation_time = 0.0;    // lambda (s)
+    double polymer_viscosity = 0.0;  // mu0 (Pa s)
+    double alpha = 0.0;              // Giesekus mobility (Eq. 35)
+    double zeta = 0.0;               // Larson (Eq. 36)
+    double modulus = 0.0;            // Larson's G (Pa)
+    double epsilon = 0.0;            // Phan-Thien-Tanner
+    std::vector<char> materials;     // per material: carries polymer stress
+    Formulation formulation = Formulation::Stress;
+    SurfaceTraction surface_traction = SurfaceTraction::None;
+    double artificial_stress = 0.0;     // Monaghan's eps (0: none)
+    bool wall_surface_pressure = true;  // surface_traction: pressure only
+    Operator velocity_gradient = Operator::Renormalised;
+    Operator stress_divergence = Operator::Renormalised;
+  };
+  // The constitutive model the settings name.
+  static std::unique_ptr<ConstitutiveModel> make_model(const Settings& settings);
+
+  ViscoelasticStress(World& world, const Settings& settings);
 
   ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
                      std::vector<char> carries_stress, Formulation formulation,
                      SurfaceTraction surface_traction = SurfaceTraction::None,
                      double artificial_stress = 0.0);
-  static std::unique_ptr<Effect> create(const ParamReader& params, World& world);
 
   std::string name() const override { return "viscoelasticity"; }
   void add_acceleration(const EffectContext& ctx, std::vector<Vec3>& acc) override;
@@ -106,6 +135,7 @@ class ViscoelasticStress : public Effect {
   // The integrated state: tau, or psi alone in the log-conformation formulation (tau is derived
   // from it; a Taylor step of tau's own components can leave the positive-definite cone).
   std::vector<std::string> carried_fields() const override;
+  std::vector<std::string> surface_pressure_fields() const override;
 
   // The six stress fields, looked up once per use (not per particle).
   using Fields = std::array<std::vector<double>*, 6>;
