@@ -188,7 +188,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
 // shear stress, and a channel's flux would be too large by O(l0 / h), as if the polymer were
 // less viscous than it is. (With this and the velocity gradient's wall error, the 20-row
 // Oldroyd-B channel of validation_viscoelastic_channel, the polymer 90 % of the viscosity,
-// flowed 18 % too fast on its lattice; with the scene's particle shifting, 19-31 %.)
+// flows 18 % too fast on its lattice; with the scene's particle shifting, 19-31 %.)
 //  - renormalised (stress_divergence: renormalised, away from free surfaces): div tau_a =
 //    sum_b (grad tau)_ab,b = sum_b sum_c dtau[c]_ab (M_carriers^-1)_cb. The wall particles'
 //    extension is then implied: their pairs would add nothing the gradient does not already say.
@@ -200,7 +200,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
 //    counts as tau_i, the zero normal gradient that the surface_traction options build on (the
 //    header). The renormalised form there would extend the stress into the empty space from a
 //    one-sided neighbourhood: on the spinnability thread, with the renormalised velocity gradient,
-//    a surface particle was thrown out of the scene before the break.
+//    it throws a surface particle out of the scene before the break.
 // Where M_carriers is ill-posed (a thread one or two particles across) the plain sum over the
 // carriers stands alone.
 Vec3 ViscoelasticStress::stress_divergence(const std::array<Mat3, 3>& dtau, const Mat3& m_all,

@@ -23,7 +23,7 @@
 //  Both operators are renormalised by default because a flow does not keep the lattice: in a
 //  channel the particle rows slide past each other, and on the sheared lattice the plain sums
 //  miss a few % of the shear rate and of the stress gradient. With the plain ones a 20-particle
-//  Oldroyd-B channel (the polymer 90 % of the viscosity) flowed 6 % too fast at l0 = h/10 and
+//  Oldroyd-B channel (the polymer 90 % of the viscosity) flows 6 % too fast at l0 = h/10 and
 //  h/20 alike; renormalised, within 1 % and falling with l0 (validation_viscoelastic_channel).
 // The solvent part tau_s = 2 mu_s D of Eq. 33-34 is the material's own viscosity (the
 // `viscosity` effect): list both for a solvent + polymer fluid.
