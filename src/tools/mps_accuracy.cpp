@@ -862,8 +862,10 @@ Outcome bubble_burst(const Setting& s, Context& ctx) {
 // run stops 2 ms after the break. Dials of its own (thread_dials(): spacing at the scene's
 // adaptive step, and max_dt at l0 = 1.4 mm). The CSV's dt is the mean step the run took
 // (Outcome::dt). Not in --quick: the reference takes about ten minutes on one thread.
-constexpr double kThreadDuration = 0.8;  // s: a run that has not broken by then has failed
-constexpr double kThreadPull = 0.1;      // m/s, the grips' speed apart (the scene's keyframes)
+// A run that has not broken by kThreadDuration (s, the scene's own duration) has failed; the
+// l0 = 1 mm reference breaks at 0.85 s, a stretch of 85 mm.
+constexpr double kThreadDuration = 1.0;
+constexpr double kThreadPull = 0.1;  // m/s, the grips' speed apart (the scene's keyframes)
 
 // The scene's own step (adaptive: Courant 0.2, max_dt 1 ms) and PPE (cg + jacobi, 1e-6).
 Setting thread_baseline() {
