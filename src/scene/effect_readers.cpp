@@ -128,6 +128,7 @@ const KeyTable<ViscoelasticStress::Settings>& viscoelasticity_keys() {
   using S = ViscoelasticStress::Settings;
   using Model = ViscoelasticStress::Model;
   using Traction = ViscoelasticStress::SurfaceTraction;
+  using Operator = ViscoelasticStress::Operator;
   static const KeyTable<S> keys = [] {
     KeyTable<S> k("viscoelasticity",
                   "Polymer stress tau_v by a constitutive model (Eq. 32-38) on the listed fluids; "
@@ -175,10 +176,13 @@ const KeyTable<ViscoelasticStress::Settings>& viscoelasticity_keys() {
         .when([](const S& s) { return s.surface_traction == Traction::Pressure; },
               "surface_traction: pressure");
     k.choice("velocity_gradient", &S::velocity_gradient,
-             {{"mps", ViscoelasticStress::VelocityGradient::Mps},
-              {"renormalised", ViscoelasticStress::VelocityGradient::Renormalised}},
-             "L = grad u by the plain MPS gradient, or renormalised (exact for a linear "
-             "velocity)");
+             {{"mps", Operator::Mps}, {"renormalised", Operator::Renormalised}},
+             "L = grad u by the plain MPS gradient (Eq. 19), or renormalised (exact for a linear "
+             "velocity on any neighbourhood)");
+    k.choice("stress_divergence", &S::stress_divergence,
+             {{"mps", Operator::Mps}, {"renormalised", Operator::Renormalised}},
+             "div tau by the plain MPS gradient (Eq. 19), or renormalised (exact for a linear "
+             "stress on a sheared lattice); the plain form on a free surface either way");
     return k;
   }();
   return keys;

@@ -52,6 +52,14 @@
 //   thread_neck     the same runs: relative error of the mean neck area (the least cross-section
 //                   of the thread, the neck_area probe) over t in [0.1, 0.3] s (a stretch of
 //                   10-30 mm); not in --quick.
+//   viscoelastic_channel
+//                   config/scenes/viscoelastic_channel_2d.yaml as the Oldroyd-B channel of
+//                   app/oldroyd_b_channel.hpp (lambda = 0.5 s, mu_p / mu0 = 0.9), 4 s:
+//                   relative error of the steady mean velocity (average over t in [3, 4] s)
+//                   against the exact start-up series' average over the same samples
+//                   (~ rho g h^2 / (3 mu0)); dials of its own (channel_dials(): spacing, dt,
+//                   formulation stress | log_conformation, and numerics: the clean lattice or the
+//                   scene's particle shifting and jitter); --quick: l0 = 2 mm only.
 //   dam_break_2d    config/scenes/dam_break_2d.yaml, 0.3 s: RMS over t in [0, 0.3] s of the front
 //                   position x(t) (max x of the water + l0/2) minus that of a finely resolved run
 //                   (l0 = 0.00625 m, dt scaled), computed once and cached as
@@ -91,6 +99,7 @@
 #include <string>
 #include <vector>
 
+#include "mps_sim/app/oldroyd_b_channel.hpp"
 #include "mps_sim/app/shear_wave.hpp"
 #include "mps_sim/app/simulation_run.hpp"
 #include "mps_sim/scene/scene.hpp"
@@ -616,7 +625,7 @@ Outcome vessel_deflection(const Setting& s, Context& ctx) {
   return vessel_section(s, ctx, false);
 }
 
-// (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; validation/shear_wave.hpp):
+// (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; app/shear_wave.hpp):
 // the largest |A - A_exact| / A0 over t in [0, 2] s, sampled every 0.25 s. Dials of its own:
 // spacing (dt fixed: the wave is slow), dt, and the formulation of the polymer stress, whose
 // cost is the point of that dial.
@@ -673,6 +682,72 @@ Outcome shear_wave(const Setting& setting, Context& ctx) {
   Outcome o = finish(s, kWaveDuration);
   o.reference = "exact Oldroyd-B shear-wave ODE; max |A - A_exact| / A0 over t in [0, 2] s";
   if (o.status == "ok") o.error = worst / wave.amplitude0;
+  return o;
+}
+
+// (d') The Oldroyd-B channel (viscoelastic_channel_2d.yaml through
+// OldroydBChannel::scene_overrides; app/oldroyd_b_channel.hpp): the polymer stress beside
+// walls. The relative error of the fluid's mean velocity averaged over the steady window
+// t in [3, 4] s (sampled every 10 ms) against the series' average over the same samples. Dials
+// of its own: spacing 2, 1, 0.5 mm (10, 20, 40 rows across; dt with l0), dt at l0 = 1 mm, the
+// formulation, and the numerics (the clean lattice of the validation, or the scene file's
+// Fickian shifting on a jittered lattice).
+constexpr double kChannelDuration = 4.0, kChannelSteadyFrom = 3.0, kChannelSample = 0.01;
+
+Setting channel_setting(double spacing, double dt, const std::string& formulation, bool shifting) {
+  Setting s;
+  s.spacing = spacing;
+  s.dt = dt;
+  s.preconditioner = "jacobi";
+  s.tolerance = 1e-8;
+  s.extra = mps::OldroydBChannel{}.scene_overrides(spacing);
+  s.extra.push_back("effects[2].formulation=" + formulation);
+  if (shifting) {
+    s.extra.insert(s.extra.end(), {"shifting.method=fickian", "shifting.coefficient=0.1",
+                                   "bodies[0].jitter=0.02"});
+  }
+  return s;
+}
+
+std::vector<Setting> channel_dials() {
+  std::vector<Setting> t;
+  for (double l0 : {0.002, 0.001, 0.0005}) {
+    t.push_back(on_dial(channel_setting(l0, l0, "stress", false), "spacing", fmt(l0), l0 > 0.001));
+  }
+  for (double dt : {2e-3, 1e-3, 5e-4}) {
+    t.push_back(on_dial(channel_setting(0.001, dt, "stress", false), "dt", fmt(dt)));
+  }
+  for (const char* f : {"stress", "log_conformation"}) {
+    t.push_back(on_dial(channel_setting(0.001, 1e-3, f, false), "formulation", f));
+  }
+  t.push_back(
+      on_dial(channel_setting(0.001, 1e-3, "log_conformation", false), "numerics", "lattice"));
+  t.push_back(on_dial(channel_setting(0.001, 1e-3, "log_conformation", true), "numerics",
+                      "shifting + jitter (scene)"));
+  return t;
+}
+
+Outcome viscoelastic_channel(const Setting& setting, Context& ctx) {
+  const mps::OldroydBChannel channel;
+  double simulated = 0.0, exact = 0.0, next_sample = kChannelSteadyFrom;
+  RunHooks hooks;
+  hooks.prepare = [&](mps::World&) {
+    simulated = exact = 0.0;  // a repeated (timing) run samples again
+    next_sample = kChannelSteadyFrom;
+  };
+  hooks.watch = [&](const mps::World& w) {
+    if (w.time < next_sample - 1e-9) return;
+    simulated += mps::OldroydBChannel::mean_fluid_velocity(w);
+    exact += channel.mean_velocity(w.time);
+    next_sample += kChannelSample;
+  };
+  const Simulated s = simulate(ctx, ctx.scenes_dir + "/viscoelastic_channel_2d.yaml",
+                               setting.overrides(), kChannelDuration, hooks);
+  Outcome o = finish(s, kChannelDuration);
+  o.reference = "exact start-up series (Waters & King 1970), its mean over t in [3, 4] s (" +
+                fmt(1e3 * channel.steady_mean_velocity(), "%.4g") +
+                " mm/s steady); relative error of the simulated mean";
+  if (o.status == "ok" && exact > 0.0) o.error = std::abs(simulated / exact - 1.0);
   return o;
 }
 
@@ -787,8 +862,10 @@ Outcome bubble_burst(const Setting& s, Context& ctx) {
 // run stops 2 ms after the break. Dials of its own (thread_dials(): spacing at the scene's
 // adaptive step, and max_dt at l0 = 1.4 mm). The CSV's dt is the mean step the run took
 // (Outcome::dt). Not in --quick: the reference takes about ten minutes on one thread.
-constexpr double kThreadDuration = 0.8;  // s: a run that has not broken by then has failed
-constexpr double kThreadPull = 0.1;      // m/s, the grips' speed apart (the scene's keyframes)
+// A run that has not broken by kThreadDuration (s, the scene's own duration) has failed; the
+// l0 = 1 mm reference breaks at 0.85 s, a stretch of 85 mm.
+constexpr double kThreadDuration = 1.0;
+constexpr double kThreadPull = 0.1;  // m/s, the grips' speed apart (the scene's keyframes)
 
 // The scene's own step (adaptive: Courant 0.2, max_dt 1 ms) and PPE (cg + jacobi, 1e-6).
 Setting thread_baseline() {
@@ -957,6 +1034,8 @@ std::vector<Problem> problems() {
       {"vessel_force", jaw, &vessel_force, &vessel_dials},
       {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials},
       {"viscoelastic_shear_wave", mps::OldroydBShearWave{}.amplitude0, &shear_wave, &wave_dials},
+      {"viscoelastic_channel", mps::OldroydBChannel{}.steady_mean_velocity(), &viscoelastic_channel,
+       &channel_dials},
       {"bubble_rise", 0.2, &bubble_rise, &bubble_dials},
       {"bubble_burst", 0.2, &bubble_burst, &bubble_dials},
       {"thread_break", kThreadPull, &thread_break, &thread_dials},

@@ -1,12 +1,13 @@
 // The viscoelastic effect in a particle flow: a decaying shear wave u_x = A(t) sin(k y) in a
 // periodic box of an Oldroyd-B fluid (UCM polymer stress + Newtonian solvent;
 // config/scenes/viscoelastic_shear_wave_2d.yaml). The independent answer is the wave's exact
-// 2x2 ODE (validation/shear_wave.hpp), integrated finely. With lambda = 0.5 s the wave
+// 2x2 ODE (app/shear_wave.hpp), integrated finely. With lambda = 0.5 s the wave
 // oscillates (elastic shear wave, period 2.3 s) instead of decaying monotonically as a
 // Newtonian fluid of the same viscosity would: the test also checks that A changes sign.
 // Tolerance: 40 particles per wavelength; the MPS gradient and Laplacian of a sine on the
-// lattice are within about 1 % of the exact ones, and A(t) stays within 1.0 % of A(0) of the
-// exact curve over two seconds (measured, printed); it must stay within 3 %. The same holds in
+// lattice are within about 1 % of the exact ones, and A(t) stays within 0.63 % of A(0) of the
+// exact curve over two seconds (measured, printed; 1.0 % with the plain operators,
+// velocity_gradient and stress_divergence: mps); it must stay within 3 %. The same holds in
 // the log-conformation formulation (the same ODE in other variables).
 #include <gtest/gtest.h>
 

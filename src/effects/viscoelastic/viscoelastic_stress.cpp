@@ -7,6 +7,7 @@
 
 #include "mps_sim/effects/viscoelastic/log_conformation.hpp"
 #include "mps_sim/mps/kernel.hpp"
+#include "mps_sim/mps/no_slip_mirror.hpp"
 #include "mps_sim/mps/renormalisation.hpp"
 
 namespace mps {
@@ -14,6 +15,8 @@ namespace mps {
 namespace {
 constexpr int kRow[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kCol[6] = {0, 1, 2, 1, 2, 2};
+// A neighbourhood whose number density is below this share of n0 has a free surface in it.
+constexpr double kFullNeighbourhood = 0.9;
 }  // namespace
 
 std::unique_ptr<ConstitutiveModel> ViscoelasticStress::make_model(const Settings& s) {
@@ -35,7 +38,8 @@ ViscoelasticStress::ViscoelasticStress(World& world, const Settings& settings)
     : ViscoelasticStress(world, make_model(settings), settings.materials, settings.formulation,
                          settings.surface_traction, settings.artificial_stress) {
   wall_surface_pressure_ = settings.wall_surface_pressure;
-  renormalised_gradient_ = settings.velocity_gradient == VelocityGradient::Renormalised;
+  renormalised_gradient_ = settings.velocity_gradient == Operator::Renormalised;
+  renormalised_divergence_ = settings.stress_divergence == Operator::Renormalised;
 }
 
 ViscoelasticStress::ViscoelasticStress(World& world, std::unique_ptr<ConstitutiveModel> model,
@@ -93,6 +97,8 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
   const bool pressure = surface_traction_ == SurfaceTraction::Pressure;
   std::vector<double>* surface_pressure =
       pressure ? &p.scalar_field(kPolymerSurfacePressure) : nullptr;
+  const std::vector<double>* depth =
+      p.has_field(kWallDistance) ? &p.scalar_field(kWallDistance) : nullptr;
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
@@ -100,15 +106,22 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       if (pressure) (*surface_pressure)[i] = 0.0;
       continue;
     }
-    Mat3 grad_u = Mat3::Zero();    // L_ab = d u_a / d x_b (Eq. 38)
-    Mat3 m = Mat3::Zero();         // the renormalisation of grad_u (renormalised_gradient_)
-    Vec3 div = Vec3::Zero();       // (div tau)_a = d tau_ab / d x_b (Eq. 32)
+    // Walls and tools in the velocity gradient: the no-slip mirror (no_slip_mirror.hpp), as in
+    // the solvent's Laplacian. With a wall particle's own velocity the no-slip condition would sit
+    // half a layer behind the wall surface, and the first fluid layer of a shear flow would see
+    // about 3/4 of its shear rate (the plain gradient) and carry 3/4 of its polymer stress.
+    const double di = depth ? distance_to_wall(w, ctx.ops.neighbors(), i, *depth) : 0.0;
+    Mat3 grad_u = Mat3::Zero();  // L_ab = d u_a / d x_b (Eq. 38), as the neighbour sum S_i
+    Mat3 m = Mat3::Zero();       // sum_j w_ij r_ij r_ij^T / r_ij^2 over every neighbour
+    // tau's neighbour sums along each axis c, dtau[c]_ab = sum_j (tau_j - tau_i)_ab e_ij,c, over
+    // the stress carriers; Eq. 32's plain MPS divergence is d/n0 sum_b dtau[b]_ab.
+    std::array<Mat3, 3> dtau = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+    Mat3 m_carriers = Mat3::Zero();  // the same as m over the stress carriers
+    Vec3 artificial_force = Vec3::Zero();
     Vec3 occupied = Vec3::Zero();  // sum_j e_ij over every particle: -n delta at a free surface
     double bound = 0.0;            // sum_j |e_ij| >= |occupied|
     for (const Index* jp = ctx.ops.neighbors().begin(i); jp != ctx.ops.neighbors().end(i); ++jp) {
       const Index j = *jp;
-      const bool dummy = p.kind[j] == ParticleKind::Dummy;
-      if (dummy && surface_traction_ == SurfaceTraction::None) continue;
       const Vec3 r = w.domain.displacement(p.position[i], p.position[j]);
       const double r2 = r.squaredNorm();
       const double wij = weight(std::sqrt(r2), re);
@@ -116,17 +129,31 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       const Vec3 e = (wij / r2) * r;
       occupied += e;
       bound += wij / std::sqrt(r2);
-      if (dummy) continue;
-      grad_u += (p.velocity[j] - p.velocity[i]) * e.transpose();
-      if (renormalised_gradient_) add_to_renormalisation(m, r, r2, wij);
+      const Vec3 uj = moves_freely(p.kind[j]) || !depth
+                          ? p.velocity[j]
+                          : mirrored_velocity(p.velocity[i], p.velocity[j], (*depth)[j], di,
+                                              1.5 * w.radii.gradient);
+      grad_u += (uj - p.velocity[i]) * e.transpose();
+      add_to_renormalisation(m, r, r2, wij);
       if (!carries(p, j)) continue;
-      div += (tau_[j] - tau_[i]) * e;
+      const Mat3 jump = tau_[j] - tau_[i];
+      for (int c = 0; c < 3; ++c) dtau[c] += jump * e(c);
+      add_to_renormalisation(m_carriers, r, r2, wij);
       if (artificial) {
         const double f2 = (wij / w_l0) * (wij / w_l0);
-        div += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
+        artificial_force += (f2 * f2) * (tensile_[i] + tensile_[j]) * e;
       }
     }
-    if (symmetric) div += 2.0 * tau_[i] * occupied;  // = sum_j (tau_i + tau_j) e_ij
+    // On a free surface the neighbourhood, walls and tools included, is about half empty: its
+    // number density sum_j w_ij = tr(m) is 0.68 n0 on a flat lattice surface, 0.99 n0 a layer
+    // below, and within 2 % of n0 on a sheared lattice.
+    const bool on_free_surface = m.trace() < kFullNeighbourhood * w.reference.n0_gradient;
+    const Vec3 div =
+        coef * artificial_force + stress_divergence(dtau, m, m_carriers, coef, w.dimension(),
+                                                    renormalised_divergence_ && !on_free_surface);
+    // surface_traction: symmetric, the symmetric form: d/n0 sum_j (tau_i + tau_j) e_ij is the
+    // difference form plus d/n0 2 tau_i sum_j e_ij, the jump to the empty side's zero stress.
+    const Vec3 jump_to_empty = symmetric ? Vec3(2.0 * coef * tau_[i] * occupied) : Vec3::Zero();
     if (pressure) (*surface_pressure)[i] = normal_stress(i, occupied, bound, w.dimension());
     Mat3 inverse;
     if (renormalised_gradient_ && invert_renormalisation(m, w.dimension(), inverse)) {
@@ -135,7 +162,7 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
       grad_u *= coef;
     }
     if (w.dimension() == 2) grad_u.row(2).setZero(), grad_u.col(2).setZero();
-    acc[i] += coef * div / w.materials[p.material[i]].density;
+    acc[i] += (div + jump_to_empty) / w.materials[p.material[i]].density;
     advance(i, grad_u, ctx.dt);
   }
   if (pressure && wall_surface_pressure_) wall_surface_pressure(ctx, *surface_pressure);
@@ -149,6 +176,46 @@ void ViscoelasticStress::add_acceleration(const EffectContext& ctx, std::vector<
     largest = std::max(largest, tau.norm());
   }
   largest_stress_ = largest;
+}
+
+// The polymer stress has no boundary condition at a wall: it is what the flow beside the wall
+// makes it. So walls, tools and the particles of other materials carry the carriers' stress
+// extended linearly, tau_j = tau_i + (grad tau)_i . r_ij, with (grad tau)_i = dtau M_carriers^-1
+// the renormalised gradient over the stress carriers (exact for a linear stress, however
+// one-sided the neighbourhood). Counted as tau_j = tau_i instead (no jump: a zero normal
+// gradient), a wall would leave a particle beside it only the fluid side's share of the stress
+// gradient, about half in the first layer: the first layers would pass on too little of the wall
+// shear stress, and a channel's flux would be too large by O(l0 / h), as if the polymer were
+// less viscous than it is. (With this and the velocity gradient's wall error, the 20-row
+// Oldroyd-B channel of validation_viscoelastic_channel, the polymer 90 % of the viscosity,
+// flows 18 % too fast on its lattice; with the scene's particle shifting, 19-31 %.)
+//  - renormalised (stress_divergence: renormalised, away from free surfaces): div tau_a =
+//    sum_b (grad tau)_ab,b = sum_b sum_c dtau[c]_ab (M_carriers^-1)_cb. The wall particles'
+//    extension is then implied: their pairs would add nothing the gradient does not already say.
+//  - plain (stress_divergence: mps, and on a free surface, where the number density of every
+//    neighbour, walls included, is below 0.9 n0): the d/n0 sum over the carriers (exact on a full
+//    lattice only: on a sheared one, the rows of a channel flow sliding past each other, it is a
+//    few % short) plus the walls' pairs, sum_j (grad tau)_i r_ij e_ij = dtau M_carriers^-1 M_walls,
+//    M_walls over every neighbour that carries no stress. The empty space beyond a free surface
+//    counts as tau_i, the zero normal gradient that the surface_traction options build on (the
+//    header). The renormalised form there would extend the stress into the empty space from a
+//    one-sided neighbourhood: on the spinnability thread, with the renormalised velocity gradient,
+//    it throws a surface particle out of the scene before the break.
+// Where M_carriers is ill-posed (a thread one or two particles across) the plain sum over the
+// carriers stands alone.
+Vec3 ViscoelasticStress::stress_divergence(const std::array<Mat3, 3>& dtau, const Mat3& m_all,
+                                           const Mat3& m_carriers, double coef, int dimension,
+                                           bool renormalised) {
+  Mat3 inverse;
+  Mat3 k = coef * Mat3::Identity();  // div tau_a = sum_b sum_c dtau[c]_ab k_cb
+  if (invert_renormalisation(m_carriers, dimension, inverse)) {
+    k = renormalised ? inverse : Mat3(coef * (Mat3::Identity() + inverse * (m_all - m_carriers)));
+  }
+  Vec3 div = Vec3::Zero();
+  for (int b = 0; b < 3; ++b) {
+    for (int c = 0; c < 3; ++c) div += k(c, b) * dtau[c].col(b);
+  }
+  return div;
 }
 
 // In the log-conformation formulation tau_i comes from psi_i, never from the tau fields: those are
