@@ -10,9 +10,9 @@
 # effects[1].zeta=0.01 --set effects[1].modulus=20.0 (G = mu0 / lambda), and PTT
 # --set effects[1].model=ptt --set effects[1].alpha=~ --set effects[1].epsilon=0.01.
 # docs/viscoelasticity.md says what each choice below is for.
-# Measured (Giesekus): at this file's l0 = 1 mm the thread necks to 1-2 particles and breaks at
-# 69.5 mm (0.695 s); at l0 = 1.4 mm (--set spacing=0.0014) at 29.6 mm (the finer the particles, the
-# longer the thread down to l0 = 1.17 mm; from there it settles at 60-70 mm).
+# Measured (Giesekus, mps_run --stop-after thread_broke:0.03): at this file's l0 = 1 mm the thread
+# necks to 1-2 particles and breaks at 85.1 mm (0.851 s); at l0 = 1.4 mm (--set spacing=0.0014)
+# at 33.7 mm.
 # The fluid (the chapter gives no parameters): a Boger fluid, a dilute long polymer in a viscous
 # solvent (e.g. polyisobutylene in polybutene), one fluid described by three models:
 #  - density 1000 kg/m^3; solvent mu_s = 2 Pa s (material viscosity is kinematic: 2e-3 m^2/s);

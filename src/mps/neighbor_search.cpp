@@ -68,7 +68,6 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
   if (radius <= 0.0) throw std::invalid_argument("NeighborSearch: radius must be positive");
   domain_ = &domain;
   radius_ = radius;
-  ++generation_;
   inner_radius_ = std::min(radii.inner, radius);
   inner_reach_ = inner_radius_ > 0.0 ? inner_radius_ - radii.margin : -1.0;
   const auto n = static_cast<Index>(position.size());

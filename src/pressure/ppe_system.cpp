@@ -70,34 +70,12 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     return density != nullptr ? (*density)[i] : world.materials[p.material[i]].density;
   };
 
-  // Rows: every fluid particle not on the free surface, and the wall, solid and tool particles
-  // that fluid reaches (a fluid particle within the Laplacian's radius). The others keep p = 0
-  // like the free surface: they are not dropped from their neighbours' rows, so a lumen closed by
-  // its wall stays grounded through the wall (the compressibility term alone, ~1e-8 of the
-  // diagonal, would leave it nearly singular), and no fluid particle sees them.
-  // Reached is judged on the lists (re + skin when they were built), once per build: a set that
-  // holds while the lists do, so the rows do not flicker from step to step.
-  auto& reached = system.reached_by_fluid;
-  if (system.reached_generation != neighbors.generation() || reached.size() != p.size()) {
-    reached.assign(n, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (Index i = 0; i < n; ++i) {
-      if (!moves_freely(p.kind[i])) continue;
-      for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-        if (moves_freely(p.kind[*jp])) continue;
-#pragma omp atomic write
-        reached[*jp] = 1;
-      }
-    }
-    system.reached_generation = neighbors.generation();
-  }
   auto& row = system.row_of_particle;
   auto& part = system.particle_of_row;
   row.assign(n, -1);
   part.clear();
   for (Index i = 0; i < n; ++i) {
-    const bool wanted = moves_freely(p.kind[i]) || reached[i];
-    if (in_pressure_equation(p.kind[i]) && !p.on_surface[i] && wanted) {
+    if (in_pressure_equation(p.kind[i]) && !p.on_surface[i]) {
       row[i] = static_cast<Index>(part.size());
       part.push_back(i);
     }

@@ -206,11 +206,11 @@ TEST(Bubble, HardCaseRealAirDensityRatio1000StaysStableAndBursts) {
 // on one thread) keeps the test short, since 0.7's shedding shows by 0.03 s. The count of air
 // left in the bubble at 0.06 s is sensitive to rounding: changes that leave every operator the
 // same up to summation order (neighbour lists with the short-radius pairs first) gave 145 of 160
-// instead of 159, and holding the wall particles beyond the fluid's reach at p = 0 gave 135;
-// their height 16.2 mm and top speed 2.1-2.9 m/s, no shed air at the surface. The failure this
-// case guards against is the early burst of shed air (0.7: at 0.031 s), which the burst check
-// catches; the count is bounded at 125 (at most 35 shed, a quarter more than the spread seen),
-// none lost, the bubble rises, speeds bounded (5 m/s: 0.7's fliers reached 4.8).
+// instead of 159, at the same height (16.2 mm) and top speed (2.1 m/s), with no shed air at the
+// surface. The failure this case guards against is the early burst of shed air (0.7: at
+// 0.031 s), which the burst check catches; the count is bounded at 130 (at most 30 shed, twice
+// the spread seen), none lost, the bubble rises, speeds bounded (5 m/s: 0.7's fliers reached
+// 4.8).
 TEST(Bubble, HardCase3dRealAirDensityRatio1000RisesWhole) {
   const BubbleRun r = run({"materials.air.density=1.2", "pressure.multiphase_gradient=pairwise",
                            "pressure.relaxation_time=0.01", "collision.light_distance=0.9"},
@@ -221,7 +221,7 @@ TEST(Bubble, HardCase3dRealAirDensityRatio1000RisesWhole) {
       r.min_bubble_air, 1e3 * r.end_height, r.max_speed, r.first_event_time("bubble_burst"),
       r.left_domain);
   EXPECT_TRUE(std::isnan(r.first_event_time("bubble_burst"))) << "no shed air at the surface";
-  EXPECT_GE(r.min_bubble_air, 125u) << "the bubble stays whole while it rises";
+  EXPECT_GE(r.min_bubble_air, 130u) << "the bubble stays whole while it rises";
   EXPECT_EQ(r.released_before_burst, 0u);
   EXPECT_EQ(r.air_total_mismatch, 0u) << "every air particle is in the water or released";
   EXPECT_EQ(r.left_domain, 0u);

@@ -2,15 +2,12 @@
 // intact vessel). Without Dirichlet rows the pure-Neumann PPE matrix has the constant vector in
 // its null space: with only wall and fluid neighbours every row sums to zero. The compressibility
 // kappa adds kappa / dt^2 to the diagonal, so the row sums become exactly kappa / dt^2 > 0 and
-// A is positive definite (diagonally dominant with a strictly positive excess). Wall particles
-// beyond the Laplacian's radius of every fluid particle have no row (p = 0); in 2D there are none,
-// so the 2D box tests the compressibility alone. The test checks that premise (no surface rows,
-// which particles have rows, row sums >= kappa / dt^2), then that both solvers step the box
+// A is positive definite (diagonally dominant with a strictly positive excess). The test checks
+// that premise (no surface rows, row sums = kappa / dt^2), then that both solvers step the box
 // without NaN and agree.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCore>
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -82,36 +79,15 @@ TEST_P(ClosedDomain, HasNoSurfaceAndRowSumsAreTheCompressibility) {
 
   const double dt = s.stepper->settings().time_step.dt;
   const double kappa = 0.45e-9;
-  const double re = s.world->re_laplacian();
   for (double k : {kappa, 0.0}) {
     PpeSystem ppe;
     assemble(s, ppe, k);
-    // Every fluid particle has a row, and so has every wall particle within the Laplacian's
-    // radius of fluid; a wall particle farther away (a 3D box's corners) holds p = 0.
-    std::size_t grounded = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] == ParticleKind::Dummy) continue;
-      double nearest_fluid = 1e300;
-      for (std::size_t j = 0; j < p.size(); ++j) {
-        if (p.kind[j] == ParticleKind::Fluid && j != i) {
-          nearest_fluid = std::min(nearest_fluid, (p.position[i] - p.position[j]).norm());
-        }
-      }
-      const bool in_system = ppe.row_of_particle[i] >= 0;
-      EXPECT_EQ(in_system, p.kind[i] == ParticleKind::Fluid || nearest_fluid < re) << "particle " << i;
-      grounded += !in_system;
-    }
+    ASSERT_EQ(ppe.A().rows(), static_cast<Index>(p.size() - s.world->count(ParticleKind::Dummy)));
     const Eigen::VectorXd row_sums = ppe.A() * Eigen::VectorXd::Ones(ppe.A().cols());
-    // A row whose neighbours all have rows sums to kappa / dt^2 exactly (up to rounding: ~30-80
-    // terms of size ~0.1-1 that cancel, ~1e-14 absolute, well below kappa / dt^2 = 4.5e-4; a
-    // 1e-10 bound separates "singular" from "regularised"); a row next to a grounded particle
-    // sums to more. The 2D box has no grounded particle, so there the matrix is regularised by
-    // kappa alone, as a lumen closed by a wall with no free surface is.
-    EXPECT_GE(row_sums.minCoeff(), k / (dt * dt) - 1e-10) << "kappa " << k;
-    if (GetParam() == 2) {
-      EXPECT_EQ(grounded, 0u);
-      EXPECT_NEAR(row_sums.maxCoeff(), k / (dt * dt), 1e-10) << "kappa " << k;
-    }
+    // Rounding: a row sums ~30-80 terms of size ~0.1-1 that cancel, so ~1e-14 absolute, well
+    // below kappa / dt^2 = 4.5e-4 (a 1e-10 bound separates "singular" from "regularised").
+    EXPECT_NEAR(row_sums.minCoeff(), k / (dt * dt), 1e-10) << "kappa " << k;
+    EXPECT_NEAR(row_sums.maxCoeff(), k / (dt * dt), 1e-10) << "kappa " << k;
   }
 }
 

@@ -80,21 +80,12 @@ struct AssembledSystem {
   }
 };
 
-// Rows: the fluid off the free surface, and the wall particles off it that are in a fluid
-// particle's neighbour list (within the lists' radius of fluid); the other walls hold p = 0.
-TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndTheWallParticlesFluidReaches) {
+TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndWallParticles) {
   const AssembledSystem s;
   const Particles& p = s.scene.world->particles;
-  const double reach = s.neighbors.radius();
-  Index rows = 0, surface = 0, unreached = 0;
+  Index rows = 0, surface = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    bool reached = p.kind[i] == ParticleKind::Fluid;
-    for (std::size_t j = 0; j < p.size() && !reached; ++j) {
-      reached = j != i && p.kind[j] == ParticleKind::Fluid &&
-                (p.position[i] - p.position[j]).norm() < reach;
-    }
-    unreached += p.kind[i] == ParticleKind::Wall && !reached;
-    const bool expected = p.kind[i] != ParticleKind::Dummy && !p.on_surface[i] && reached;
+    const bool expected = p.kind[i] != ParticleKind::Dummy && !p.on_surface[i];
     const Index r = s.ppe.row_of_particle[i];
     EXPECT_EQ(r >= 0, expected) << "particle " << i;
     if (r >= 0) {
@@ -105,8 +96,7 @@ TEST(PpeSystem, RowsAreTheNonSurfaceFluidAndTheWallParticlesFluidReaches) {
   }
   EXPECT_EQ(s.ppe.A().rows(), rows);
   EXPECT_EQ(s.ppe.A().cols(), rows);
-  EXPECT_GT(surface, 0);    // the column has a free surface
-  EXPECT_GT(unreached, 0);  // and walls beyond the fluid's reach (the tank's corners, its top)
+  EXPECT_GT(surface, 0);  // the column has a free surface
 }
 
 TEST(PpeSystem, IsSymmetricWithPositiveDominantDiagonal) {

@@ -3,22 +3,22 @@
 // on a support tool is squeezed 3 mm by a jaw tool in 0.1 s and held, once filled with blood and
 // once empty. Forces and pressures are means over windows of 20 ms (about 60 steps: MPS pressure
 // and contact forces are noisy step to step): [0.06, 0.08), [0.08, 0.10) s (the squeeze) and
-// [0.10, 0.12) s (the hold). Independent answers, from statics:
+// [0.12, 0.16) s (the hold, from 20 ms after the jaw stops: in the first 20 ms after the stop the
+// ring and its blood still swing, up to 22 % between the two tools' forces in runs that differ
+// only by rounding; the hold's 40 ms mean spans that swing). Independent answers, from statics:
 //  - Newton's third law on the ring and its blood: with no gravity and the ring nearly at rest in
 //    the hold, the support pushes up what the jaw pushes down, F_support = -F_jaw. Budget: the
 //    ring's and blood's momentum change (0.34 kg/m decelerating by ~0.75 m/s^2 as the jaw stops:
 //    2 % of the force) and the noise of a 20 ms mean of contact and pressure forces (5-8 % between
-//    windows); tolerance 10 %. Measured in the hold: 7 % (filled), 3 % (empty).
+//    windows); tolerance 10 %.
 //  - Hydrostatics without gravity: in the hold the blood is at rest, so its pressure is uniform;
 //    the mean pressures of the lumen's upper and lower halves agree within the noise of their
-//    20 ms means, 5 % (measured 0.1 %; 2 % in the second window).
+//    20 ms means, 5 %.
 //  - The blood carries the difference: cut the filled ring through its centre; the jaw's force
 //    balances the blood's pressure on the cut, p w (w the lumen's width there, at most 16 mm once
 //    squeezed: 14 mm and the bulge), plus the wall's own vertical force across the cut. The blood's
 //    pressure stretches the ring's sides in hoop tension, so the wall carries no more than in the
-//    empty ring, and p w >= F_filled - F_empty: p >= (F_filled - F_empty) / 16 mm. Measured
-//    1.9 kPa in the hold against the bound's 0.6 kPa; the filled ring pushes back 2.8 times as
-//    hard as the empty one (window means 2.3-3.2 in runs that differ only by rounding).
+//    empty ring, and p w >= F_filled - F_empty: p >= (F_filled - F_empty) / 16 mm.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,7 +38,10 @@ struct Window {
   int steps = 0;
 };
 
-// Means over [0.06, 0.08), [0.08, 0.10) and [0.10, 0.12) s.
+// Means over [0.06, 0.08), [0.08, 0.10) and [0.12, 0.16) s.
+constexpr double kWindowStart[] = {0.06, 0.08, 0.12};
+constexpr double kWindowEnd[] = {0.08, 0.10, 0.16};
+constexpr double kEnd = 0.16;
 std::vector<Window> squeeze(bool filled) {
   std::vector<std::string> sets;
   if (!filled) sets.push_back("bodies[1].active=false");
@@ -47,10 +50,13 @@ std::vector<Window> squeeze(bool filled) {
   const int jaw = w.tools.find("jaw");
   const int support = w.tools.find("support");
   std::vector<Window> windows(3);
-  while (w.time < 0.12 - 1e-9) {
+  while (w.time < kEnd - 1e-9) {
     scene.stepper->step();
-    const int k = static_cast<int>((w.time - 0.06) / 0.02);
-    if (w.time < 0.06 || k > 2) continue;
+    int k = -1;
+    for (int c = 0; c < 3; ++c) {
+      if (w.time >= kWindowStart[c] && w.time < kWindowEnd[c]) k = c;
+    }
+    if (k < 0) continue;
     double p = 0.0, upper = 0.0, lower = 0.0;
     int n = 0, n_upper = 0;
     for (std::size_t i = 0; i < w.particles.size(); ++i) {
@@ -99,10 +105,7 @@ TEST(FilledRing, StaticsOfTheSqueezedRingAndItsBlood) {
   EXPECT_NEAR(hold.support, -hold.force, 0.10 * hold.force) << "Newton's third law, filled";
   EXPECT_NEAR(hold_empty.support, -hold_empty.force, 0.10 * hold_empty.force)
       << "Newton's third law, empty";
-  for (std::size_t k = 1; k < 3; ++k) {
-    EXPECT_NEAR(filled[k].upper, filled[k].lower, 0.05 * filled[k].pressure)
-        << "uniform blood pressure, window " << k;
-  }
+  EXPECT_NEAR(hold.upper, hold.lower, 0.05 * hold.pressure) << "uniform blood pressure, hold";
   const double lumen_width = 0.016;  // m, the widest the squeezed lumen gets at its centre
   EXPECT_GT(hold.pressure, (hold.force - hold_empty.force) / lumen_width)
       << "the blood carries the filled ring's extra force";

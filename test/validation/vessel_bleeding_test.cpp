@@ -4,16 +4,20 @@
 //  - "Blood inside an intact, pressurised vessel never leaks": at the deepest squeeze, without the
 //    cut, no blood particle leaks (leaked_volume stays 0, no bleeding event) over the whole run.
 //  - "A cut in a pressurised vessel bleeds more the higher the inside pressure": at three squeeze
-//    depths (1, 2.5 and 4 mm) the blood's mean pressure before the cut grows, and so does the blood
-//    that leaks in the 50 ms after the cut, averaged over three cut times (45, 50 and 55 ms).
+//    depths (1, 2.5 and 4 mm) the blood's mean pressure before the cut grows, and the blood that
+//    leaks in the 50 ms after the cut, averaged over three cut times (45, 50 and 55 ms), is
+//    larger at the pressurised depths.
 //    Why not the first 20 ms after one cut: the jet through a fresh breach is chaotic; a change of
 //    floating-point summation order alone (neighbour lists in another order) moved that leak from
 //    15 / 31 particles to 80 / 40 at 2.5 / 4 mm. Over 50 ms the leak has nearly stopped (the
 //    pressure falls as the squeezed lumen empties), so it measures the volume the squeeze drives
 //    out, which grows with the squeeze, rather than one realisation of the jet; three cut times
-//    average three realisations. Measured (means over the cuts): 3.3, 26.3 and 38.7 particles at
-//    50 Pa, 1.15 and 3.14 kPa; with max_dt 0.49 ms instead of 0.5 (another realisation of every
-//    run): 6.3, 29.5 and 34. Margins: 10 particles between 1 and 2.5 mm, and 4 mm above 2.5 mm.
+//    average three realisations. Asserted: each pressurised squeeze (2.5 and 4 mm, 1.2-3.1 kPa)
+//    leaks at least 10 particles more than the nearly unpressurised 1 mm one (about 50 Pa; a
+//    breach flow grows like sqrt(p), so 5-8 times faster). Between 2.5 and 4 mm sqrt(p) expects
+//    only 1.3 times the leak, and one cut's count spreads from 2 to 40 particles between
+//    realisations (other summation orders, max_dt 0.49 ms instead of 0.5: 3-cut means 26-39 at
+//    4 mm, 26-30 at 2.5 mm), so three cuts cannot order those two; their pressures are ordered.
 //  - A cut wall that blows up is reported as such, not as a leak. Nothing in this scene moves as
 //    fast as the wall's elastic wave speed c = sqrt(E / rho) = 13.5 m/s: the jet leaves at about
 //    Bernoulli's sqrt(2 p / rho) (2.4 m/s at 3.1 kPa) and the cut wall snaps back at its strain
@@ -138,7 +142,7 @@ TEST(VesselBleeding, CutBleedsMoreAtHigherPressure) {
     EXPECT_GT(mean[k].pressure, 1.2 * mean[k - 1].pressure) << "depth " << depths[k];
   }
   EXPECT_GT(mean[1].leaked, mean[0].leaked + 10 * l0_2) << "2.5 mm against 1 mm";
-  EXPECT_GT(mean[2].leaked, mean[1].leaked) << "4 mm against 2.5 mm";
+  EXPECT_GT(mean[2].leaked, mean[0].leaked + 10 * l0_2) << "4 mm against 1 mm";
 }
 
 // The first wall_ruptured event of vessel_section_2d squeezed to t = 0.07 s (type empty: none).

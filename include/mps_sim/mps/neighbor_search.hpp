@@ -45,8 +45,6 @@ class NeighborSearch {
   }
   // Where i's inner part ends (the whole list when it has none).
   const Index* inner_end(Index i) const { return indices_.data() + inner_end_[i]; }
-  // Counts the builds: a structure derived from the lists is stale once this changes.
-  std::uint64_t generation() const { return generation_; }
   std::size_t count(Index i) const { return offsets_[i + 1] - offsets_[i]; }
   std::size_t total_pairs() const { return indices_.size(); }
   double radius() const { return radius_; }
@@ -61,7 +59,6 @@ class NeighborSearch {
   double radius_ = 0.0;
   double inner_radius_ = 0.0;
   double inner_reach_ = -1.0;  // end(i, re) takes the inner part for re up to this
-  std::uint64_t generation_ = 0;
   Vec3 cell_size_ = Vec3::Zero();
   std::array<Index, 3> cells_{1, 1, 1};
   Vec3 origin_ = Vec3::Zero();

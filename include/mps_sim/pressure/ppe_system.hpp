@@ -1,8 +1,6 @@
 #pragma once
 // The pressure Poisson equation (Eq. 28) as a sparse linear system A p = b.
-// Rows are the fluid particles not on the free surface and the wall, solid and tool particles in
-// a fluid particle's neighbour list (the Laplacian's radius plus the lists' skin); the others
-// hold p = 0. With the MPS Laplacian (Eq. 21),
+// Rows are the fluid and wall particles not on the free surface. With the MPS Laplacian (Eq. 21),
 // divided by the density, the sign-flipped operator
 //   A_ij = -a w_ij / rho_ij (j != i),  A_ii = sum_j a w_ij / rho_ij + kappa / dt^2,  a = 2d/(lambda
 //   n0)
@@ -10,7 +8,6 @@
 // with a relaxation time tau). rho_ij is the mean density
 // of i and j, which keeps A symmetric between phases of different density.
 #include <Eigen/SparseCore>
-#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -48,8 +45,6 @@ struct PpeSystem {
   std::vector<double> rhs_capillary;
   std::vector<double> solution_capillary;
   std::vector<Index> row_of_particle;  // -1 for particles not in the system
-  std::vector<char> reached_by_fluid;  // per particle: in a fluid particle's list (re + skin)
-  std::uint64_t reached_generation = ~std::uint64_t{0};  // the lists it was judged on
   std::vector<std::vector<std::pair<int, double>>> scratch;  // per thread: a column being sorted
   std::vector<Index> particle_of_row;
 
