@@ -27,7 +27,7 @@ void Contact::find_candidates(const World& world, const NeighborSearch& neighbor
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != kind || !pushes_[p.material[i]]) continue;
     const auto ii = static_cast<Index>(i);
-    for (const Index* jp = neighbors.begin(ii); jp != neighbors.end(ii, reach); ++jp) {
+    for (const Index* jp = neighbors.begin(ii); jp != neighbors.end(ii); ++jp) {
       const int k = static_cast<int>(tool_index[*jp]);
       if (k < 0) continue;
       if (world.domain.displacement(p.position[*jp], p.position[i]).squaredNorm() < reach * reach) {

@@ -22,7 +22,7 @@ void NoPenetration::end_step(const EffectContext& ctx, EventLog& events) {
     if (p.kind[b] != ParticleKind::Fluid || p.material[b] != settings_.blood) continue;
     Index nearest = -1;
     double nearest2 = re * re;
-    for (const Index* jp = nb.begin(b); jp != nb.end(b, re); ++jp) {
+    for (const Index* jp = nb.begin(b); jp != nb.end(b); ++jp) {
       if (area_[*jp].squaredNorm() == 0.0) continue;
       const double r2 = w.domain.displacement(p.position[*jp], p.position[b]).squaredNorm();
       if (r2 < nearest2) nearest2 = r2, nearest = *jp;

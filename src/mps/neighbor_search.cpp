@@ -17,10 +17,6 @@ Index NeighborSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
-// The cells within reach of i's cell: cells are half the search radius wide, so the stencil is 5
-// cells per axis (125 in 3D, about 15.6 r^3 of candidates against 27 r^3 for cells of the radius).
-constexpr int kReach = 2;
-
 template <typename Visit>
 void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
   const Index ci = particle_cell_[i];
@@ -28,8 +24,7 @@ void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
   const Index cy = (ci / cells_[0]) % cells_[1];
   const Index cz = ci / (cells_[0] * cells_[1]);
   const Index c[3] = {cx, cy, cz};
-  int reach[3];
-  for (int a = 0; a < 3; ++a) reach[a] = cells_[a] > 1 ? kReach : 0;
+  const int reach[3] = {cells_[0] > 1 ? 1 : 0, cells_[1] > 1 ? 1 : 0, cells_[2] > 1 ? 1 : 0};
   for (int dz = -reach[2]; dz <= reach[2]; ++dz) {
     for (int dy = -reach[1]; dy <= reach[1]; ++dy) {
       for (int dx = -reach[0]; dx <= reach[0]; ++dx) {
@@ -62,14 +57,10 @@ void assign_growing(std::vector<T>& v, std::size_t n, T value) {
 }
 }  // namespace
 
-void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain,
-                           const Radii& radii, const std::vector<char>* listed) {
-  const double radius = radii.search;
+void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
   if (radius <= 0.0) throw std::invalid_argument("NeighborSearch: radius must be positive");
   domain_ = &domain;
   radius_ = radius;
-  inner_radius_ = std::min(radii.inner, radius);
-  inner_reach_ = inner_radius_ > 0.0 ? inner_radius_ - radii.margin : -1.0;
   const auto n = static_cast<Index>(position.size());
 
   // Grid bounds: the particles' bounding box (non-periodic axes) or the domain (periodic axes).
@@ -81,25 +72,22 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
       hi = hi.cwiseMax(x);
     }
   }
-  // Per-axis cells of at least radius / kReach; periodic axes are tiled exactly by whole cells.
-  const double cell = radius / kReach;
+  // Per-axis cells of at least the radius; periodic axes are tiled exactly by whole cells.
   for (int a = 0; a < 3; ++a) {
-    cell_size_[a] = cell;
+    cell_size_[a] = radius;
     origin_[a] = 0.0;
     cells_[a] = 1;
     if (a >= domain.dimension) continue;
     if (domain.periodic[a]) {
-      const auto k = static_cast<Index>(std::floor(domain.length(a) / cell));
-      // At least 2 kReach + 1 cells, so the stencil never visits one cell twice.
-      if (k < 2 * kReach + 1) {
-        throw std::invalid_argument("periodic length must be at least 2.5 search radii");
-      }
+      const auto k = static_cast<Index>(std::floor(domain.length(a) / radius));
+      // At least 3 cells, so the 3-cell stencil never visits one cell twice.
+      if (k < 3) throw std::invalid_argument("periodic length must be at least 3 search radii");
       cells_[a] = k;
       cell_size_[a] = domain.length(a) / k;
       origin_[a] = domain.min[a];
     } else {
       origin_[a] = lo[a];
-      cells_[a] = static_cast<Index>(std::floor((hi[a] - lo[a]) / cell)) + 1;
+      cells_[a] = static_cast<Index>(std::floor((hi[a] - lo[a]) / radius)) + 1;
     }
   }
   const std::size_t ncell = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
@@ -119,46 +107,28 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
     for (Index i = 0; i < n; ++i) cell_order_[fill[particle_cell_[i]]++] = i;
   }
 
-  // One pass: each thread searches a contiguous range of particles into its own buffer (the inner
-  // pairs of a particle, then its outer ones from a second buffer), then the buffers are
-  // concatenated in particle order (no second search for counting).
+  // One pass: each thread searches a contiguous range of particles into its own buffer, then the
+  // buffers are concatenated in particle order (no second search for counting).
   assign_growing(counts_, static_cast<std::size_t>(n), Index{0});
   offsets_.resize(n + 1);
-  inner_end_.resize(n);
   const double r2 = radius * radius;
-  const double inner2 = inner_radius_ > 0.0 ? inner_radius_ * inner_radius_ : r2;
 #pragma omp parallel
   {
     const int nt = omp_get_num_threads();
     const int tid = omp_get_thread_num();
 #pragma omp single
-    {
-      thread_buffers_.resize(nt);
-      outer_buffers_.resize(nt);
-    }
+    thread_buffers_.resize(nt);
     auto& local = thread_buffers_[tid];
-    auto& outer = outer_buffers_[tid];
     local.clear();
     const Index i0 = static_cast<Index>(std::int64_t(n) * tid / nt);
     const Index i1 = static_cast<Index>(std::int64_t(n) * (tid + 1) / nt);
     for (Index i = i0; i < i1; ++i) {
       const std::size_t before = local.size();
-      if (listed == nullptr || (*listed)[i]) {
-        outer.clear();
-        for_each_candidate(i, [&](Index j) {
-          if (j == i) return;
-          const double d2 = domain.displacement(position[i], position[j]).squaredNorm();
-          if (d2 < inner2) {
-            local.push_back(j);
-          } else if (d2 < r2) {
-            outer.push_back(j);
-          }
-        });
-        inner_end_[i] = local.size() - before;  // relative until the offsets are known
-        local.insert(local.end(), outer.begin(), outer.end());
-      } else {
-        inner_end_[i] = 0;
-      }
+      for_each_candidate(i, [&](Index j) {
+        if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
+          local.push_back(j);
+        }
+      });
       counts_[i] = static_cast<Index>(local.size() - before);
     }
 #pragma omp barrier
@@ -169,7 +139,6 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
       indices_.resize(offsets_[n]);
     }
     std::copy(local.begin(), local.end(), indices_.begin() + offsets_[i0]);
-    for (Index i = i0; i < i1; ++i) inner_end_[i] += offsets_[i];
   }
 }
 

@@ -1,54 +1,11 @@
 #include "mps_sim/pressure/ppe_system.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
-#include <utility>
 
 #include "mps_sim/mps/kernel.hpp"
 #include "mps_sim/mps/operators.hpp"
 
 namespace mps {
-
-namespace {
-
-// Sorts entries [begin, end) of a column by row; fast on nearly sorted runs.
-void insertion_sort(int* row, double* value, int begin, int end) {
-  for (int x = begin + 1; x < end; ++x) {
-    const int r = row[x];
-    const double v = value[x];
-    int y = x - 1;
-    for (; y >= begin && row[y] > r; --y) {
-      row[y + 1] = row[y];
-      value[y + 1] = value[y];
-    }
-    row[y + 1] = r;
-    value[y + 1] = v;
-  }
-}
-
-// Merges the sorted runs [begin, mid) and [mid, end) of a column, through scratch.
-void merge_runs(int* row, double* value, int begin, int mid, int end,
-                std::vector<std::pair<int, double>>& scratch) {
-  if (mid == begin || mid == end || row[mid - 1] < row[mid]) return;
-  scratch.clear();
-  int a = begin, b = mid;
-  while (a < mid || b < end) {
-    if (b == end || (a < mid && row[a] < row[b])) {
-      scratch.emplace_back(row[a], value[a]);
-      ++a;
-    } else {
-      scratch.emplace_back(row[b], value[b]);
-      ++b;
-    }
-  }
-  for (std::size_t x = 0; x < scratch.size(); ++x) {
-    row[begin + static_cast<int>(x)] = scratch[x].first;
-    value[begin + static_cast<int>(x)] = scratch[x].second;
-  }
-}
-
-}  // namespace
 
 void assemble_ppe(const World& world, const NeighborSearch& neighbors,
                   const PressureSettings& settings, double dt, PpeSystem& system,
@@ -117,15 +74,6 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   system.solution.resize(m);
   system.rhs_capillary.resize(surface_pressure.any() ? m : 0);
   system.solution_capillary.resize(surface_pressure.any() ? m : 0);
-  // Each thread's scratch holds any column: it grows only when the system's longest column does.
-  int longest = 0;
-  for (Index k = 0; k < m; ++k) {
-    longest = std::max(longest, system.column_start[k + 1] - system.column_start[k]);
-  }
-  system.scratch.resize(omp_get_max_threads());
-  for (auto& s : system.scratch) {
-    if (s.capacity() < static_cast<std::size_t>(longest)) s.reserve(2 * longest);
-  }
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index k = 0; k < m; ++k) {
     const Index i = part[k];
@@ -135,12 +83,7 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     const int diag_pos = pos++;
     double w = 0.0;
     double surface_term = 0.0;
-    // The list's inner part, then the rest: two runs, each nearly in row order (the lists follow
-    // the cells, and the storage is sorted by cell), sorted apart and merged below.
-    const Index* const inner_end = neighbors.inner_end(i);
-    int split = pos;
     for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-      if (jp == inner_end) split = pos;
       const Index j = *jp;
       if (!in_system_neighbor(i, j, w)) continue;
       const double rho_ij = 0.5 * (rho_i + rho(j));
@@ -153,14 +96,21 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
         surface_term += c * surface_pressure(j);
       }
     }
-    if (inner_end == neighbors.end(i)) split = pos;
     inner[diag_pos] = k;
     value[diag_pos] = diag;
     // Sort the column's entries by row (CHOLMOD and Eigen expect sorted columns).
     const int begin = system.column_start[k], end = system.column_start[k + 1];
-    insertion_sort(inner, value, begin, split);
-    insertion_sort(inner, value, split, end);
-    merge_runs(inner, value, begin, split, end, system.scratch[omp_get_thread_num()]);
+    for (int x = begin + 1; x < end; ++x) {
+      const int r = inner[x];
+      const double v = value[x];
+      int y = x - 1;
+      for (; y >= begin && inner[y] > r; --y) {
+        inner[y + 1] = inner[y];
+        value[y + 1] = value[y];
+      }
+      inner[y + 1] = r;
+      value[y + 1] = v;
+    }
     system.rhs[k] = gamma * inv_dt2 * (p.number_density[i] - n0) / n0;
     if (mixed) system.rhs[k] -= ops.divergence(i, p.velocity) / dt;
     if (surface_pressure.any()) {

@@ -151,7 +151,7 @@ void PressureProjection::smooth_density() {
       continue;
     }
     double sum = rho_i, weight_sum = 1.0;
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, re); ++jp) {
+    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
       const Index j = *jp;
       if (!moves_freely(p.kind[j])) continue;
       const double r = world_.domain.displacement(p.position[i], p.position[j]).norm();
@@ -182,7 +182,7 @@ void PressureProjection::correct(double dt) {
   for (Index i = 0; i < n; ++i) {
     double pmin = pressure[i];
     if (settings_.minimum_pressure_gradient) {
-      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, re); ++jp) {
+      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
         const Index j = *jp;
         if (!not_dummy(j)) continue;
         if (world_.domain.displacement(p.position[i], p.position[j]).squaredNorm() < re * re) {
@@ -215,7 +215,7 @@ void PressureProjection::correct(double dt) {
       // over fluid neighbours only (inside the solid, its own stress acts instead). Its pressure
       // p_i is the PPE's wall value.
       Vec3 f = Vec3::Zero();
-      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, re); ++jp) {
+      for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
         if (moves_freely(p.kind[*jp])) f += ops.pressure_pair_term(*jp, i);
       }
       du[i] = dt / rho * ops.gradient_coefficient() * f;
@@ -246,7 +246,7 @@ Vec3 PressureProjection::pairwise_pressure_gradient(Index i, const std::vector<d
   const bool light = world_.materials[p.material[i]].density < heaviest_fluid_;
   const double ref = light ? pressure[i] : min_pressure_[i];
   Vec3 g = Vec3::Zero();
-  for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, re); ++jp) {
+  for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
     const Index j = *jp;
     if (p.kind[j] == ParticleKind::Dummy) continue;
     const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);

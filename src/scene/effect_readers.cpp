@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "mps_sim/effects/bleeding.hpp"
-#include "mps_sim/effects/no_penetration.hpp"
 #include "mps_sim/effects/bubble_watch.hpp"
 #include "mps_sim/effects/contact.hpp"
 #include "mps_sim/effects/elasticity.hpp"
 #include "mps_sim/effects/gravity.hpp"
 #include "mps_sim/effects/inflow_outflow.hpp"
+#include "mps_sim/effects/no_penetration.hpp"
 #include "mps_sim/effects/surface_tension.hpp"
 #include "mps_sim/effects/thread_break.hpp"
 #include "mps_sim/effects/viscoelastic/viscoelastic_stress.hpp"
@@ -332,16 +332,38 @@ std::unique_ptr<Effect> read_thread_break(const ParamReader& params, World& worl
   return std::make_unique<ThreadBreak>(world, s);
 }
 
+namespace {
+
+// The vessel lining's materials, shared by bleeding and no_penetration: the blood, the wall and
+// the fixed walls that close the lumen.
+template <class Settings>
+void declare_lining_keys(KeyTable<Settings>& k) {
+  k.other("material", "name", "required", "", "the blood (a fluid)");
+  k.other("wall", "name", "required", "", "the vessel wall (an elastic_solid)");
+  k.other("closed_by", "list of names", "none", "",
+          "fixed_wall materials that close the lumen (a tube's end clamps)");
+}
+
+template <class Settings>
+void read_lining_materials(const ParamReader& params, World& world, Settings& s) {
+  s.blood = fluid_named_by(params, world, "material");
+  s.wall =
+      material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
+  for (const auto& m : params.names("closed_by")) {
+    s.closed_by.push_back(
+        material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
+  }
+}
+
+}  // namespace
+
 const KeyTable<Bleeding::Settings>& bleeding_keys() {
   using S = Bleeding::Settings;
   static const KeyTable<S> keys = [] {
     KeyTable<S> k("bleeding",
                   "Detects blood leaving the vessel through a breach (events bleeding_start, "
                   "bleeding_ongoing, bleeding_stop; probe leaked_volume).");
-    k.other("material", "name", "required", "", "the blood (a fluid)");
-    k.other("wall", "name", "required", "", "the vessel wall (an elastic_solid)");
-    k.other("closed_by", "list of names", "none", "",
-            "fixed_wall materials that close the lumen (a tube's end clamps)");
+    declare_lining_keys(k);
     k.number("threshold", &S::threshold, "", Range::open(0.0, 1.0),
              "winding number below which blood is outside");
     k.number("report_interval", &S::report_interval, "s", Range::positive(),
@@ -356,13 +378,7 @@ const KeyTable<Bleeding::Settings>& bleeding_keys() {
 std::unique_ptr<Effect> read_bleeding(const ParamReader& params, World& world) {
   Bleeding::Settings s;
   read_effect_keys(bleeding_keys(), params, world, s);
-  s.blood = fluid_named_by(params, world, "material");
-  s.wall =
-      material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
-  for (const auto& m : params.names("closed_by")) {
-    s.closed_by.push_back(
-        material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
-  }
+  read_lining_materials(params, world, s);
   return std::make_unique<Bleeding>(world, s);
 }
 
@@ -372,10 +388,7 @@ const KeyTable<NoPenetration::Settings>& no_penetration_keys() {
     KeyTable<S> k("no_penetration",
                   "Holds the blood inside the intact vessel lining: blood found outside it is put "
                   "back gap inside and loses its outward velocity (a position correction).");
-    k.other("material", "name", "required", "", "the blood (a fluid)");
-    k.other("wall", "name", "required", "", "the vessel wall (an elastic_solid)");
-    k.other("closed_by", "list of names", "none", "",
-            "fixed_wall materials that close the lumen (a tube's end clamps)");
+    declare_lining_keys(k);
     k.number("gap", &S::gap, "l0", Range::half_open(0.0, 1.0),
              "how far inside the lining the blood is put back");
     return k;
@@ -386,13 +399,7 @@ const KeyTable<NoPenetration::Settings>& no_penetration_keys() {
 std::unique_ptr<Effect> read_no_penetration(const ParamReader& params, World& world) {
   NoPenetration::Settings s;
   read_effect_keys(no_penetration_keys(), params, world, s);
-  s.blood = fluid_named_by(params, world, "material");
-  s.wall =
-      material_of_behaviour(params, world, "wall", params.text("wall"), Behaviour::ElasticSolid);
-  for (const auto& m : params.names("closed_by")) {
-    s.closed_by.push_back(
-        material_of_behaviour(params, world, "closed_by", m, Behaviour::FixedWall));
-  }
+  read_lining_materials(params, world, s);
   return std::make_unique<NoPenetration>(world, s);
 }
 

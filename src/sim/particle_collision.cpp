@@ -31,7 +31,7 @@ void ParticleCollision::apply() {
     if (!moves_freely(p.kind[i])) continue;
     const double mi = world_.materials[p.material[i]].density;
     Vec3 u = p.velocity[i];
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, dc_max); ++jp) {
+    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
       const Index j = *jp;
       const Vec3 r = world_.domain.displacement(p.position[i], p.position[j]);
       const double dist = r.norm();
@@ -74,7 +74,7 @@ void ParticleCollision::push_out_of_walls(double dc) {
     if (!moves_freely(p.kind[i])) continue;
     Vec3 away = Vec3::Zero();
     double overlap = 0.0;
-    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i, dc); ++jp) {
+    for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
       const Index j = *jp;
       if (p.kind[j] != ParticleKind::Wall) continue;
       const Vec3 r = world_.domain.displacement(p.position[j], p.position[i]);  // j to i

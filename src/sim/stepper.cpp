@@ -227,16 +227,11 @@ bool Stepper::advance(double dt, StepReport& report) {
 }
 
 void Stepper::build_neighbors(bool reorder) {
-  // The lists reach the largest radius (the Laplacian's) plus the skin, the pairs within the
-  // number density's and gradient's radius (plus the skin) first.
-  const double l0 = world_.spacing, skin = settings_.neighbors.skin;
-  const double inner = std::max(world_.radii.number_density, world_.radii.gradient);
-  const NeighborSearch::Radii radii{(world_.radii.largest() + skin) * l0, (inner + skin) * l0,
-                                    skin * l0};
-  neighbors_.build(world_.particles.position, world_.domain, radii);
+  const double radius = (world_.radii.largest() + settings_.neighbors.skin) * world_.spacing;
+  neighbors_.build(world_.particles.position, world_.domain, radius);
   if (reorder) {
     world_.particles.permute(neighbors_.cell_order());
-    neighbors_.build(world_.particles.position, world_.domain, radii);
+    neighbors_.build(world_.particles.position, world_.domain, radius);
   }
   built_at_ = world_.particles.position;
   built_layout_ = world_.particles.layout();

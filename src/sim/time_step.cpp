@@ -9,11 +9,11 @@ TimeStepLimit time_step_limit(const World& world, const Pipeline& pipeline,
   const auto& ts = settings;
   TimeStepLimit limit{ts.dt, ts.adaptive ? "max_dt" : "fixed"};
   if (ts.adaptive) {
-    // Every particle that moves counts: fluid, solids, and the walls and tools whose motion is
-    // prescribed (their velocity of the last step; a tool's jump is bounded by its max_speed).
     double umax = 0.0;
     const auto& p = world.particles;
-    for (std::size_t i = 0; i < p.size(); ++i) umax = std::max(umax, p.velocity[i].norm());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (has_dynamics(p.kind[i])) umax = std::max(umax, p.velocity[i].norm());
+    }
     if (umax > 0.0 && ts.courant * world.spacing / umax < limit.dt) {
       limit = {ts.courant * world.spacing / umax, "courant"};
     }

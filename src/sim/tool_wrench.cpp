@@ -21,8 +21,7 @@ void ToolWrenchMeasurement::measure(World& world, const NeighborSearch& neighbor
     const int k = static_cast<int>(index[j]);
     if (k < 0 || p.kind[j] == ParticleKind::Dummy) continue;
     Vec3 f = Vec3::Zero();
-    const Index* last = neighbors.end(static_cast<Index>(j), world.re_gradient());
-    for (const Index* ip = neighbors.begin(j); ip != last; ++ip) {
+    for (const Index* ip = neighbors.begin(j); ip != neighbors.end(j); ++ip) {
       if (moves_freely(p.kind[*ip])) f += ops.pressure_pair_term(*ip, static_cast<Index>(j));
     }
     f *= volume * ops.gradient_coefficient();

@@ -26,7 +26,7 @@ class MpsOperators {
   double number_density(Index i, double re) const {
     const auto& x = world_.particles.position;
     double n = 0.0;
-    for (const Index* j = nb_.begin(i); j != nb_.end(i, re); ++j) {
+    for (const Index* j = nb_.begin(i); j != nb_.end(i); ++j) {
       n += weight(world_.domain.displacement(x[i], x[*j]).norm(), re);
     }
     return n;
@@ -40,7 +40,7 @@ class MpsOperators {
     const auto& x = world_.particles.position;
     const double re = world_.re_gradient();
     Vec3 g = Vec3::Zero();
-    for (const Index* jp = nb_.begin(i); jp != nb_.end(i, re); ++jp) {
+    for (const Index* jp = nb_.begin(i); jp != nb_.end(i); ++jp) {
       const Index j = *jp;
       if (!use(j)) continue;
       const Vec3 r = world_.domain.displacement(x[i], x[j]);
@@ -57,7 +57,7 @@ class MpsOperators {
     const auto& x = world_.particles.position;
     const double re = world_.re_gradient();
     double div = 0.0;
-    for (const Index* jp = nb_.begin(i); jp != nb_.end(i, re); ++jp) {
+    for (const Index* jp = nb_.begin(i); jp != nb_.end(i); ++jp) {
       const Index j = *jp;
       if (!use(j)) continue;
       const Vec3 r = world_.domain.displacement(x[i], x[j]);

@@ -8,7 +8,6 @@
 // with a relaxation time tau). rho_ij is the mean density
 // of i and j, which keeps A symmetric between phases of different density.
 #include <Eigen/SparseCore>
-#include <utility>
 #include <vector>
 
 #include "mps_sim/core/world.hpp"
@@ -45,7 +44,6 @@ struct PpeSystem {
   std::vector<double> rhs_capillary;
   std::vector<double> solution_capillary;
   std::vector<Index> row_of_particle;  // -1 for particles not in the system
-  std::vector<std::vector<std::pair<int, double>>> scratch;  // per thread: a column being sorted
   std::vector<Index> particle_of_row;
 
  private:
