@@ -21,6 +21,12 @@ status ok and an error below the bound of its problem, from that reference's err
                    sine are within about 1 % of the exact ones and the test
                    validation_viscoelastic_shear_wave allows 3 %; the operators' error is second
                    order in l0: bound 3 % x max(1, (l0 / 2.5 mm)^2).
+  viscoelastic_channel
+                   the steady mean velocity of the Oldroyd-B channel against the exact start-up
+                   series (Waters & King 1970). The wall's error is a boundary error of order l0:
+                   validation_viscoelastic_channel allows 2 % at 20 rows (l0 = 1 mm) and
+                   validation_long_viscoelastic_channel 4, 2 and 1 % at l0 = 2, 1 and 0.5 mm:
+                   bound 2 % x l0 / 1 mm.
   vessel_force, vessel_deflection, bubble_rise, bubble_burst, thread_break, thread_force,
   thread_neck      (not in --quick) against converged runs: listed, not bounded here.
 
@@ -43,6 +49,8 @@ def bound(row):
         return l0
     if problem == "viscoelastic_shear_wave":
         return 0.03 * max(1.0, (l0 / 0.0025) ** 2)
+    if problem == "viscoelastic_channel":
+        return 0.02 * l0 / 0.001
     return None
 
 

@@ -700,7 +700,10 @@ Setting channel_setting(double spacing, double dt, const std::string& formulatio
   s.dt = dt;
   s.preconditioner = "jacobi";
   s.tolerance = 1e-8;
-  s.extra = mps::OldroydBChannel{}.scene_overrides(spacing);
+  // The scene steps adaptively; the dials fix the step, so its adaptive keys go.
+  s.extra = {"time_step.max_dt=~", "time_step.courant=~"};
+  const auto channel = mps::OldroydBChannel{}.scene_overrides(spacing);
+  s.extra.insert(s.extra.end(), channel.begin(), channel.end());
   s.extra.push_back("effects[2].formulation=" + formulation);
   if (shifting) {
     s.extra.insert(s.extra.end(), {"shifting.method=fickian", "shifting.coefficient=0.1",
