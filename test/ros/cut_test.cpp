@@ -23,6 +23,7 @@
 #include "mps_sim/BleedingEvent.h"
 #include "mps_sim/SimEvent.h"
 #include "mps_sim/SimStatus.h"
+#include "node_client.hpp"
 
 namespace {
 
@@ -36,13 +37,7 @@ class CutClient {
         cut_(nh_.serviceClient<mps_sim::Cut>("mps_sim/cut")) {}
 
   bool wait_for(const std::function<bool()>& cond, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::ok() && !cond() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.002).sleep();
-    }
-    ros::spinOnce();
-    return cond();
+    return mps_test::spin_until(cond, timeout);
   }
   void jaw_at(double t, double y) {
     geometry_msgs::PoseStamped m;
