@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks each row of an mps_accuracy report against the error its reference allows.
 
-    /usr/bin/python3 scripts/check_accuracy.py out/accuracy/accuracy.csv
+    /usr/bin/python3 scripts/check_accuracy.py out/accuracy/accuracy.csv [--report docs/accuracy.csv]
 
 CTest runs it after `mps_accuracy --quick` (the test accuracy_quick_bounds). Every row must have
 status ok and an error below the bound of its problem, from that reference's error budget:
@@ -27,6 +27,15 @@ status ok and an error below the bound of its problem, from that reference's err
                    validation_viscoelastic_channel allows 2 % at 20 rows (l0 = 1 mm) and
                    validation_long_viscoelastic_channel 4, 2 and 1 % at l0 = 2, 1 and 0.5 mm:
                    bound 2 % x l0 / 1 mm.
+  vessel3d_peak_deflection, vessel3d_deflection, vessel3d_force, vessel3d_pressure
+                   the 3D vessel at l0 = 1.45 mm against the chapter-size run (l0 = 1 mm) made
+                   in the same invocation: the CI-sized regression of the headline scene. No
+                   budget bounds these errors from first principles (they are the cost of the
+                   coarse resolution, 12-94 %, docs/validation.md); with --report they must match
+                   the error the published report gives for the same problem, dial and value
+                   within 2 points or a tenth of that error, whichever is larger: the runs are
+                   deterministic at one thread, so a larger move means the engine changed and the
+                   report must be regenerated (scripts/accuracy_docs.sh).
   vessel_force, vessel_deflection, bubble_rise, bubble_burst, thread_break, thread_force,
   thread_neck      (not in --quick) against converged runs: listed, not bounded here.
 
@@ -54,12 +63,37 @@ def bound(row):
     return None
 
 
+REPORTED = ("vessel3d_peak_deflection", "vessel3d_deflection", "vessel3d_force",
+            "vessel3d_pressure")  # bounded by the published report's error (--report)
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def reported_check(row, report):
+    """(lower, upper) of the error the report allows this row, or None if the report lacks it."""
+    key = (row["problem"], row["dial"], row["value"])
+    match = [r for r in report if (r["problem"], r["dial"], r["value"]) == key]
+    if not match or match[0]["status"] != "ok":
+        return None
+    published = float(match[0]["error"])
+    margin = max(0.02, 0.1 * published)
+    return published - margin, published + margin
+
+
 def main(argv):
-    if len(argv) != 2:
+    args = argv[1:]
+    report_path = None
+    if len(args) == 3 and args[1] == "--report":
+        report_path = args[2]
+        args = args[:1]
+    if len(args) != 1:
         sys.exit(__doc__)
     try:
-        with open(argv[1], newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = read_rows(args[0])
+        report = read_rows(report_path) if report_path else []
     except OSError as e:
         print(f"check_accuracy: {e}", file=sys.stderr)
         return 2
@@ -68,6 +102,20 @@ def main(argv):
         name = f"{row['problem']} {row['dial']}={row['value']}"
         if row["status"] != "ok":
             failures.append(f"{name}: status {row['status']}")
+            continue
+        if row["problem"] in REPORTED and report_path:
+            window = reported_check(row, report)
+            if window is None:
+                failures.append(f"{name}: not in {report_path} (regenerate the report)")
+                continue
+            error = float(row["error"])
+            checked += 1
+            inside = window[0] <= error <= window[1]
+            print(f"  {name}: error {error:.4g}, the report's {window[0]:.4g}..{window[1]:.4g}: "
+                  f"{'ok' if inside else 'FAIL'}")
+            if not inside:
+                failures.append(f"{name}: error {error:.4g} outside the report's "
+                                f"{window[0]:.4g}..{window[1]:.4g}")
             continue
         limit = bound(row)
         if limit is None:
@@ -80,7 +128,7 @@ def main(argv):
         if error >= limit:
             failures.append(f"{name}: error {error:.4g} >= bound {limit:.4g}")
     if checked == 0:
-        print(f"check_accuracy: {argv[1]}: no row with a bound", file=sys.stderr)
+        print(f"check_accuracy: {args[0]}: no row with a bound", file=sys.stderr)
         return 2
     for f in failures:
         print(f"check_accuracy: {f}", file=sys.stderr)

@@ -231,15 +231,17 @@ foreach(t validation_hydrostatic_tank validation_poiseuille_series validation_da
 endforeach()
 
 # ---- accuracy (label accuracy): the quick accuracy-versus-cost report runs end to end, and every
-# row's error is within the bound of its reference (scripts/check_accuracy.py states each budget)
+# row's error is within the bound of its reference (scripts/check_accuracy.py states each budget);
+# the 3D vessel's rows (the CI-sized vessel against the chapter-size run) match the published
+# report, docs/accuracy.csv
 add_test(NAME accuracy_quick
   COMMAND mps_accuracy --quick --threads 1 --out ${CMAKE_BINARY_DIR}/accuracy
           --scenes-dir ${PROJECT_SOURCE_DIR}/config/scenes)
-set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 600
+set_tests_properties(accuracy_quick PROPERTIES LABELS "accuracy" TIMEOUT 1200
   ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" FIXTURES_SETUP accuracy_report)
 add_test(NAME accuracy_quick_bounds
   COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_accuracy.py
-          ${CMAKE_BINARY_DIR}/accuracy/accuracy.csv)
+          ${CMAKE_BINARY_DIR}/accuracy/accuracy.csv --report ${PROJECT_SOURCE_DIR}/docs/accuracy.csv)
 set_tests_properties(accuracy_quick_bounds PROPERTIES LABELS "accuracy" TIMEOUT 60
   FIXTURES_REQUIRED accuracy_report)
 

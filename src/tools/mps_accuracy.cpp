@@ -30,6 +30,12 @@
 //                   and of the wall's peak displacement in the hold, against a run at l0 = 0.5 mm;
 //                   dials of their own (vessel_dials(): spacing, dt, elastic sub-step, tolerance);
 //                   not in --quick (the reference takes about two minutes).
+//   vessel3d_peak_deflection, vessel3d_deflection, vessel3d_force, vessel3d_pressure
+//                   config/scenes/vessel.yaml, 0.4 s (the squeeze and the hold): relative error
+//                   of the wall's peak deflection, and of the hold means of the wall's deflection,
+//                   the jaw's force and the blood pressure at the centre, against the chapter-size
+//                   run (the scene as shipped, l0 = 1 mm); dials of their own (vessel3d_dials():
+//                   spacing, max_dt, tolerance); --quick: l0 = 1.45 mm only.
 //   viscoelastic_shear_wave
 //                   config/scenes/viscoelastic_shear_wave_2d.yaml, 2 s: the largest deviation of
 //                   the wave's amplitude from its exact ODE, relative to A0; dials of its own
@@ -625,6 +631,122 @@ Outcome vessel_deflection(const Setting& s, Context& ctx) {
   return vessel_section(s, ctx, false);
 }
 
+// (c') The 3D vessel (vessel.yaml, the chapter's Fig. 10: a blood-filled elastic tube squeezed
+// 6 mm by a jaw at 20 mm/s until t = 0.3 s, then held until 0.4 s): the wall's peak deflection
+// over the run, and the wall's deflection, the jaw's force and the blood pressure at the centre,
+// each averaged over the hold t in [0.32, 0.40] s (from 20 ms after the stop), relative to the
+// chapter-size run (the scene as shipped: l0 = 1 mm, adaptive step up to 1 ms, cg + jacobi at
+// 1e-6). Dials of their own (vessel3d_dials(): spacing, max_dt and tolerance at l0 = 1.45 mm, the
+// coarsest spacing with the 2.9 mm wall two particles thick). --quick: l0 = 1.45 mm, the CI-sized
+// regression of the scene against the chapter-size run (about 3 minutes on one thread).
+constexpr double kVessel3dDuration = 0.4, kVessel3dHoldStart = 0.32;
+
+Setting vessel3d_setting(double spacing, double max_dt, double tolerance) {
+  Setting s;
+  s.spacing = spacing;
+  s.dt = max_dt;
+  s.preconditioner = "jacobi";
+  s.tolerance = tolerance;
+  s.extra = {"time_step.mode=adaptive", "time_step.max_dt=" + fmt(max_dt),
+             "time_step.courant=0.2"};
+  return s;
+}
+
+std::vector<Setting> vessel3d_dials() {
+  constexpr double kCoarse = 0.00145;
+  std::vector<Setting> t;
+  for (double l0 : {0.002, kCoarse, 0.0012}) {
+    t.push_back(on_dial(vessel3d_setting(l0, 1e-3, 1e-6), "spacing", fmt(l0), l0 == kCoarse));
+  }
+  for (double dt : {2e-3, 1e-3, 5e-4}) {
+    t.push_back(on_dial(vessel3d_setting(kCoarse, dt, 1e-6), "dt", "max_dt " + fmt(dt)));
+  }
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
+    t.push_back(on_dial(vessel3d_setting(kCoarse, 1e-3, tol), "tolerance", fmt(tol) + " (jacobi)"));
+  }
+  return t;
+}
+
+struct Vessel3dMeasures {
+  double peak_deflection = kNaN, deflection = kNaN, force = kNaN, pressure = kNaN;
+};
+
+Vessel3dMeasures vessel3d_measures(const Simulated& s) {
+  const std::size_t d = column(s, "wall_deflection"), f = column(s, "jaw_fy"),
+                    p = column(s, "blood_pressure");
+  Vessel3dMeasures m{0.0, 0.0, 0.0, 0.0};
+  long n = 0;
+  for (const auto& row : s.rows) {
+    m.peak_deflection = std::max(m.peak_deflection, row[d]);
+    if (row[0] < kVessel3dHoldStart - 1e-12) continue;
+    m.deflection += row[d];
+    m.force += row[f];
+    m.pressure += row[p];
+    ++n;
+  }
+  if (n == 0) return {};
+  m.deflection /= n;
+  m.force /= n;
+  m.pressure /= n;
+  return m;
+}
+
+enum class Vessel3dMeasure { PeakDeflection, Deflection, Force, Pressure };
+
+Outcome vessel3d(const Setting& setting, Context& ctx, Vessel3dMeasure which) {
+  const auto run = [&](const Setting& s) -> const Simulated& {
+    auto ov = s.overrides();
+    ov.push_back("output.probe_every=1");
+    return cached_run(ctx, "/vessel.yaml", ov, kVessel3dDuration);
+  };
+  const Simulated& ref_run = run(vessel3d_setting(0.001, 1e-3, 1e-6));
+  if (!ref_run.summary.failure.empty()) {
+    throw std::runtime_error("3D vessel reference run failed: " + ref_run.summary.failure);
+  }
+  const Simulated& s = run(setting);
+  Outcome o = finish(s, kVessel3dDuration);
+  if (s.summary.steps > 0) o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
+  const Vessel3dMeasures ref = vessel3d_measures(ref_run), m = vessel3d_measures(s);
+  double ref_value = kNaN, value = kNaN;
+  std::string what;
+  switch (which) {
+    case Vessel3dMeasure::PeakDeflection:
+      ref_value = ref.peak_deflection, value = m.peak_deflection;
+      what = "peak wall deflection " + fmt(1e3 * ref_value, "%.4g") + " mm";
+      break;
+    case Vessel3dMeasure::Deflection:
+      ref_value = ref.deflection, value = m.deflection;
+      what = "hold wall deflection " + fmt(1e3 * ref_value, "%.4g") + " mm";
+      break;
+    case Vessel3dMeasure::Force:
+      ref_value = ref.force, value = m.force;
+      what = "hold jaw force " + fmt(ref_value, "%.4g") + " N";
+      break;
+    case Vessel3dMeasure::Pressure:
+      ref_value = ref.pressure, value = m.pressure;
+      what = "hold centre pressure " + fmt(ref_value, "%.4g") + " Pa";
+      break;
+  }
+  o.reference = "chapter-size run l0=0.001, max_dt 1e-3 (" + what + "); relative error" +
+                (which == Vessel3dMeasure::PeakDeflection
+                     ? " of the largest over t in [0, 0.4] s"
+                     : " of the mean over the hold t in [0.32, 0.40] s");
+  if (o.status == "ok") o.error = std::abs(value - ref_value) / std::abs(ref_value);
+  return o;
+}
+Outcome vessel3d_peak_deflection(const Setting& s, Context& ctx) {
+  return vessel3d(s, ctx, Vessel3dMeasure::PeakDeflection);
+}
+Outcome vessel3d_deflection(const Setting& s, Context& ctx) {
+  return vessel3d(s, ctx, Vessel3dMeasure::Deflection);
+}
+Outcome vessel3d_force(const Setting& s, Context& ctx) {
+  return vessel3d(s, ctx, Vessel3dMeasure::Force);
+}
+Outcome vessel3d_pressure(const Setting& s, Context& ctx) {
+  return vessel3d(s, ctx, Vessel3dMeasure::Pressure);
+}
+
 // (d) The Oldroyd-B shear wave (viscoelastic_shear_wave_2d.yaml; app/shear_wave.hpp):
 // the largest |A - A_exact| / A0 over t in [0, 2] s, sampled every 0.25 s. Dials of its own:
 // spacing (dt fixed: the wave is slow), dt, and the formulation of the polymer stress, whose
@@ -1030,12 +1152,17 @@ struct Problem {
 
 std::vector<Problem> problems() {
   const double u = std::sqrt(2.0 * kG * 0.5);
-  const double jaw = 0.03;  // m/s, the vessel section's jaw
+  const double jaw = 0.03;    // m/s, the vessel section's jaw
+  const double jaw3d = 0.02;  // m/s, the 3D vessel's jaw
   return {
       {"hydrostatic_2d", u, &hydrostatic_2d, &dial_settings},
       {"dam_break_2d", u, &dam_break_2d, &dial_settings},
       {"vessel_force", jaw, &vessel_force, &vessel_dials},
       {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials},
+      {"vessel3d_peak_deflection", jaw3d, &vessel3d_peak_deflection, &vessel3d_dials},
+      {"vessel3d_deflection", jaw3d, &vessel3d_deflection, &vessel3d_dials},
+      {"vessel3d_force", jaw3d, &vessel3d_force, &vessel3d_dials},
+      {"vessel3d_pressure", jaw3d, &vessel3d_pressure, &vessel3d_dials},
       {"viscoelastic_shear_wave", mps::OldroydBShearWave{}.amplitude0, &shear_wave, &wave_dials},
       {"viscoelastic_channel", mps::OldroydBChannel{}.steady_mean_velocity(), &viscoelastic_channel,
        &channel_dials},

@@ -12,6 +12,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "mps_sim/scene/effect_registry.hpp"
@@ -35,9 +36,11 @@ Scene ring(const std::vector<std::string>& overrides = {}) {
                          EffectRegistry::builtin(), sets);
 }
 
+// The scene's no_penetration effect; a scene without one ends the test (it throws, and gtest
+// reports the exception as the test's failure) rather than reading through a null pointer.
 const NoPenetration& effect_of(const Scene& s) {
   const auto* e = find_effect<NoPenetration>(s.stepper->pipeline());
-  EXPECT_NE(e, nullptr);
+  if (e == nullptr) throw std::logic_error("the scene has no no_penetration effect");
   return *e;
 }
 

@@ -27,6 +27,7 @@ struct Flow {
   double rate_in = 0.0, rate_out = 0.0;  // m^2/s over the window
   std::size_t fewest = 0, most = 0;      // fluid particles after the start-up
   double max_speed = 0.0;
+  bool ran = false;  // the scene has its inflow and outflow (the callers assert on it)
 };
 
 Flow run(const std::vector<std::string>& overrides, double window_start, double end) {
@@ -35,8 +36,12 @@ Flow run(const std::vector<std::string>& overrides, double window_start, double 
   World& w = *scene.world;
   const auto* in = find_effect<Inflow>(scene.stepper->pipeline());
   const auto* out = find_effect<Outflow>(scene.stepper->pipeline());
-  EXPECT_TRUE(in != nullptr && out != nullptr);
   Flow f;
+  if (in == nullptr || out == nullptr) {
+    ADD_FAILURE() << "channel_flow_2d.yaml lost its inflow or outflow effect";
+    return f;
+  }
+  f.ran = true;
   f.fewest = w.particles.size();
   double in0 = 0.0, out0 = 0.0, t0 = 0.0;
   bool started = false;
@@ -63,6 +68,7 @@ constexpr double kSpeed = 0.05, kWidth = 0.01;  // the scene's inlet
 
 TEST(InflowOutflow, SteadyFlowInEqualsFlowOutAndTheCountStaysBounded) {
   const Flow f = run({}, 0.4, 1.0);
+  ASSERT_TRUE(f.ran);
   std::printf(
       "steady: in %.4g, out %.4g m^2/s (U H = %.4g); fluid particles %zu..%zu; max speed "
       "%.3f m/s\n",
@@ -76,6 +82,7 @@ TEST(InflowOutflow, SteadyFlowInEqualsFlowOutAndTheCountStaysBounded) {
 // Pulsatile: u = U (1 + 0.5 sin(2 pi t / 0.3 s)); over two whole periods the mean rates agree.
 TEST(InflowOutflow, PulsatileFlowInEqualsFlowOutOverWholePeriods) {
   const Flow f = run({"effects[2].amplitude=0.5", "effects[2].period=0.3"}, 0.4, 1.0);
+  ASSERT_TRUE(f.ran);
   std::printf("pulsatile: in %.4g, out %.4g m^2/s; fluid particles %zu..%zu; max speed %.3f m/s\n",
               f.rate_in, f.rate_out, f.fewest, f.most, f.max_speed);
   EXPECT_NEAR(f.rate_in, kSpeed * kWidth, 0.03 * kSpeed * kWidth);
