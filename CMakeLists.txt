@@ -89,6 +89,9 @@ mps_layer(mps_effects
   src/effects/bubble_watch.cpp
   src/effects/contact.cpp
   src/effects/elasticity.cpp
+  src/effects/elasticity/bond_preconditioner.cpp
+  src/effects/elasticity/elastic_energy.cpp
+  src/effects/elasticity/implicit_solid.cpp
   src/effects/gravity.cpp
   src/effects/inflow_outflow.cpp
   src/effects/no_penetration.cpp
@@ -99,7 +102,10 @@ mps_layer(mps_effects
   src/effects/viscoelastic/log_conformation.cpp
   src/effects/viscoelastic/viscoelastic_stress.cpp
   src/effects/viscosity.cpp
-  PUBLIC mps_pressure)
+  PUBLIC mps_pressure
+  PRIVATE ${CHOLMOD_LIBRARY})
+# BondPreconditioner (the implicit solid's) holds its CHOLMOD factor by value.
+target_include_directories(mps_effects PUBLIC ${CHOLMOD_INCLUDE_DIR})
 mps_layer(mps_sim
   src/sim/particle_collision.cpp
   src/sim/probes.cpp

@@ -85,6 +85,7 @@ mps_add_test(unit_particle_shifting unit test/unit/particle_shifting_test.cpp TI
 mps_add_test(unit_contact unit test/unit/contact_test.cpp TIMEOUT 60)
 mps_add_test(unit_rupture unit test/unit/rupture_test.cpp TIMEOUT 60)
 mps_add_test(unit_elastic_stress unit test/unit/elastic_stress_test.cpp TIMEOUT 60)
+mps_add_test(unit_implicit_solid unit test/unit/implicit_solid_test.cpp TIMEOUT 60)
 mps_add_test(unit_bleeding unit test/unit/bleeding_test.cpp TIMEOUT 60)
 mps_add_test(unit_patient_geometry unit test/unit/patient_geometry_test.cpp TIMEOUT 60)
 if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifticlib
@@ -114,7 +115,7 @@ mps_add_test(validation_spinnability_order validation test/validation/spinnabili
   TIMEOUT 900)
 # A few hundred particles: one thread is faster than two (fork/join per elastic sub-step dominates).
 foreach(t validation_cantilever validation_filled_ring validation_vessel_bleeding validation_vessel_lumen
-    unit_contact unit_rupture unit_bleeding validation_viscoelastic_channel
+    unit_contact unit_rupture unit_bleeding unit_implicit_solid validation_viscoelastic_channel
     validation_long_viscoelastic_channel)
   if(TARGET ${t})
     set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -110,6 +110,8 @@ RunSummary SimulationRun::run(const StepObserver& observer) {
       s.particles_left += last.particles_left;
       s.particles_released += last.particles_released;
       s.max_solver_iterations = std::max(s.max_solver_iterations, last.solver_iterations);
+      s.solid_iterations += last.solid_iterations;
+      s.max_solid_residual = std::max(s.max_solid_residual, last.solid_residual);
       s.max_density_error = std::max(s.max_density_error, last.max_density_error);
       if (step_csv) write_step(*step_csv, last);
       if (s.steps % scene_.output.probe_every == 0) {
@@ -189,6 +191,8 @@ void SimulationRun::write_summary(const RunSummary& s) const {
       << "particles_left_domain: " << s.particles_left << "\n"
       << "particles_released: " << s.particles_released << "\n"
       << "max_solver_iterations: " << s.max_solver_iterations << "\n"
+      << "solid_iterations: " << s.solid_iterations << "\n"
+      << "max_solid_residual: " << s.max_solid_residual << "\n"
       << "max_density_error: " << s.max_density_error << "\n"
       << "completed: " << (s.completed ? "true" : "false") << "\n";
   if (!s.failure.empty()) out << "failure: \"" << s.failure << "\"\n";

@@ -227,6 +227,49 @@ void Elasticity::build_bonds(World& world, const NeighborSearch& neighbors) {
   velocity_of_id_.resize(m);
   deformation_.assign(m, Mat3::Identity());
   piola_.assign(m, Mat3::Zero());
+  // energy()'s reference positions and pair coefficients.
+  reference_position_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) reference_position_[k] = p.position[particle_of_id[k]];
+  energy_gradient_f_.assign(m, Mat3::Zero());
+  volume_ = std::pow(world.spacing, d);
+  damping_coefficient_.assign(m, 0.0);
+  hourglass_coefficient_.assign(m, 0.0);
+  for (std::size_t k = 0; k < m; ++k) update_pair_coefficients(world, static_cast<Index>(k));
+  reference_laplacian_coefficient_ = laplacian_coefficient_;
+}
+
+double Elasticity::mass_of_id(const World& world, Index k) const {
+  return world.materials[stress_material_[k]].density * volume_;
+}
+
+void Elasticity::update_pair_coefficients(const World& world, Index k) {
+  const Material& mat = world.materials[stress_material_[k]];
+  damping_coefficient_[k] = mat.density * laplacian_coefficient_[k];
+  hourglass_coefficient_[k] =
+      0.5 * settings_.hourglass * mat.youngs_modulus * volume_ / world.reference.n0_gradient;
+}
+
+void Elasticity::build_reference(World& world) {
+  if (!bond_start_.empty()) return;
+  NeighborSearch neighbors;
+  neighbors.build(world.particles.position, world.domain, 1.001 * world.re_gradient());
+  build_bonds(world, neighbors);
+}
+
+void Elasticity::begin_step(World& world, const NeighborSearch& neighbors) {
+  if (bond_start_.empty()) build_bonds(world, neighbors);
+  locate_ids(world);
+  // Timed cuts due by the start of this step.
+  for (; next_cut_ < settings_.cuts.size() && settings_.cuts[next_cut_].time <= world.time + 1e-12;
+       ++next_cut_) {
+    const auto& c = settings_.cuts[next_cut_];
+    const int broken = cut(world, c.point, c.radius);
+    pending_.push_back({world.time, "wall_cut",
+                        "cut at t=" + std::to_string(c.time) + " s broke " +
+                            std::to_string(broken) + " bond(s) within " +
+                            std::to_string(1e3 * c.radius) + " mm",
+                        c.point, static_cast<double>(broken)});
+  }
 }
 
 // F_i and the stress P_i for every bonded id; the output fields too if outputs is set.
@@ -277,41 +320,49 @@ void Elasticity::update_deformation(World& world, bool outputs) {
     const Mat3 s = mat.lame_lambda() * trace * Mat3::Identity() + 2.0 * mat.shear_modulus() * e;
     deformation_[k] = f;
     piola_[k] = f * s;  // P = F S
-    if (outputs && moves_[k]) {
-      const Index i = index_of_id_[k];
-      const double j = std::max(f.determinant(), 1e-12);
-      const Mat3 cauchy = piola_[k] * f.transpose() / j;
-      (*von_mises)[i] = std::sqrt(1.5) * deviator_norm(cauchy);
-      (*strain)[i] = std::sqrt(2.0 / 3.0) * deviator_norm(e);
-      const int total = bond_start_[k + 1] - bond_start_[k];
-      (*damage)[i] = total > 0 ? static_cast<double>(broken_of_id_[k]) / total : 0.0;
-    }
+    if (outputs && moves_[k]) write_output_fields_of(k, index_of_id_[k], *von_mises, *strain, *damage);
   }
+}
+
+void Elasticity::write_output_fields_of(Index k, Index i, std::vector<double>& von_mises,
+                                        std::vector<double>& strain,
+                                        std::vector<double>& damage) const {
+  const Mat3& f = deformation_[k];
+  const double j = std::max(f.determinant(), 1e-12);
+  const Mat3 cauchy = piola_[k] * f.transpose() / j;
+  const Mat3 e = 0.5 * (f.transpose() * f - Mat3::Identity());
+  von_mises[i] = std::sqrt(1.5) * deviator_norm(cauchy);
+  strain[i] = std::sqrt(2.0 / 3.0) * deviator_norm(e);
+  const int total = bond_start_[k + 1] - bond_start_[k];
+  damage[i] = total > 0 ? static_cast<double>(broken_of_id_[k]) / total : 0.0;
+}
+
+void Elasticity::write_output_fields(World& world) const {
+  auto& p = world.particles;
+  auto& von_mises = p.scalar_field(kVonMises);
+  auto& strain = p.scalar_field(kStrain);
+  auto& damage = p.scalar_field(kDamage);
+  const auto m = static_cast<Index>(index_of_id_.size());
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < m; ++k) {
+    if (moves_[k]) write_output_fields_of(k, index_of_id_[k], von_mises, strain, damage);
+  }
+}
+
+int Elasticity::break_overstretched_bonds(World& world) {
+  if (!(settings_.rupture_strain > 0.0)) return 0;
+  const std::vector<int> over = overstretched_bonds(world);
+  if (over.empty()) return 0;
+  const int broken = break_bonds(world, over, &ruptured_sum_);
+  ruptured_in_step_ += broken;
+  return broken;
 }
 
 void Elasticity::add_solid_acceleration(const SolidContext& ctx, std::vector<Vec3>& acc) {
   World& world = ctx.world;
   auto& p = world.particles;
-  if (bond_start_.empty()) build_bonds(world, ctx.neighbors);
-  if (ctx.substep == 0) {
-    locate_ids(world);
-    // Timed cuts due by the start of this step.
-    for (;
-         next_cut_ < settings_.cuts.size() && settings_.cuts[next_cut_].time <= world.time + 1e-12;
-         ++next_cut_) {
-      const auto& c = settings_.cuts[next_cut_];
-      const int broken = cut(world, c.point, c.radius);
-      pending_.push_back({world.time, "wall_cut",
-                          "cut at t=" + std::to_string(c.time) + " s broke " +
-                              std::to_string(broken) + " bond(s) within " +
-                              std::to_string(1e3 * c.radius) + " mm",
-                          c.point, static_cast<double>(broken)});
-    }
-  }
-  if (settings_.rupture_strain > 0.0) {
-    const std::vector<int> over = overstretched_bonds(world);
-    if (!over.empty()) ruptured_in_step_ += break_bonds(world, over, &ruptured_sum_);
-  }
+  if (ctx.substep == 0 || bond_start_.empty()) begin_step(world, ctx.neighbors);
+  break_overstretched_bonds(world);
   update_deformation(world, ctx.substep + 1 == ctx.substeps);
 
   const double n0 = world.reference.n0_gradient;
@@ -437,7 +488,10 @@ int Elasticity::break_bonds(World& world, const std::vector<int>& list, Vec3* su
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   const int d = world.dimension();
   const double re = world.re_gradient();
-  for (const Index k : touched) refit(k, d, re);
+  for (const Index k : touched) {
+    refit(k, d, re);
+    update_pair_coefficients(world, k);
+  }
   // c_ji of every bond pointing at a refitted id.
   for (const Index k : touched) {
     for (int b = bond_start_[k]; b < bond_start_[k + 1]; ++b) {
@@ -484,11 +538,7 @@ int Elasticity::cut(World& world, const Vec3& point, double radius) {
   if (!(radius > 0.0) || !std::isfinite(radius)) {
     throw std::invalid_argument("cut radius must be > 0 and finite");
   }
-  if (bond_start_.empty()) {  // no step yet: the bonds of the configuration now
-    NeighborSearch neighbors;
-    neighbors.build(world.particles.position, world.domain, 1.001 * world.re_gradient());
-    build_bonds(world, neighbors);
-  }
+  build_reference(world);  // no step yet: the bonds of the configuration now
   locate_ids(world);
   Vec3 c = point;
   if (world.dimension() == 2) c.z() = 0.0;

@@ -210,8 +210,10 @@ const KeyTable<Elasticity::Settings::Cut>& cut_keys() {
 const KeyTable<Elasticity::Settings>& elasticity_keys() {
   using S = Elasticity::Settings;
   static const KeyTable<S> keys = [] {
-    KeyTable<S> k("elasticity",
-                  "Linear elastic solids (Eq. 40-42) with rupture, advanced in sub-steps.");
+    KeyTable<S> k(
+        "elasticity",
+        "Linear elastic solids (Eq. 40-42) with rupture, advanced in explicit sub-steps or one "
+        "implicit step per fluid step.");
     k.choice("volumetric_strain", &S::strain_from_number_density,
              {{"deformation_gradient", false}, {"number_density", true}},
              "trace of strain from the deformation gradient, or from the number density (Eq. 42)");
@@ -227,6 +229,21 @@ const KeyTable<Elasticity::Settings>& elasticity_keys() {
              Range::positive().because("a bond's stretch at which it breaks"),
              "bond stretch at which a bond breaks (0: never)");
     k.other("cuts", "list of mappings", "none", "", "timed cuts (keys below)");
+    k.choice("integrator", &S::integrator,
+             {{"explicit", S::Integrator::Explicit}, {"implicit", S::Integrator::Implicit}},
+             "symplectic-Euler sub-steps, or one backward-Euler step per fluid step (L-BFGS on "
+             "the incremental potential)");
+    const auto implicit = [](const S& s) { return s.integrator == S::Integrator::Implicit; };
+    k.number("tolerance", &S::tolerance, "",
+             Range::positive_at_most(0.1).because("a relative residual"),
+             "converged when every residual force is below this times the largest force on a "
+             "particle")
+        .when(implicit, "integrator: implicit");
+    k.integer("max_iterations", &S::max_iterations, Range::closed(1, 10000),
+              "L-BFGS iterations per step before the step is rolled back with half the step")
+        .when(implicit, "integrator: implicit");
+    k.integer("history", &S::history, Range::closed(1, 64), "L-BFGS correction pairs kept")
+        .when(implicit, "integrator: implicit");
     return k;
   }();
   return keys;
@@ -251,6 +268,11 @@ std::unique_ptr<Effect> read_elasticity(const ParamReader& params, World& world)
                    [](const Elasticity::Settings::Cut& a, const Elasticity::Settings::Cut& b) {
                      return a.time < b.time;
                    });
+  if (s.integrator == Elasticity::Settings::Integrator::Implicit && s.strain_from_number_density) {
+    params.fail("integrator",
+                "implicit needs volumetric_strain: deformation_gradient (the number-density trace "
+                "is not the gradient of an energy)");
+  }
   bool any = false;
   for (const auto& m : world.materials) any = any || m.behaviour == Behaviour::ElasticSolid;
   if (!any) params.fail("type", "elasticity needs a material with behaviour elastic_solid");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "mps_sim/effects/elasticity/implicit_solid.hpp"
 #include "mps_sim/mps/operators.hpp"
 
 namespace mps {
@@ -54,13 +55,20 @@ Stepper::Stepper(World& world, Pipeline pipeline, StepperSettings settings)
     : world_(world),
       pipeline_(std::move(pipeline)),
       settings_(std::move(settings)),
+      implicit_solid_(ImplicitSolid::create(world_, pipeline_)),
       projection_(world_, neighbors_, settings_.pressure, surface_pressure_fields(pipeline_)),
       collision_(world_, neighbors_, settings_.collision, projection_.heaviest_fluid()),
       shifting_(with_carried_fields(settings_.shifting, pipeline_)),
       has_solids_(world_.count(ParticleKind::Solid) > 0) {}
 
+Stepper::~Stepper() = default;
+
 TimeStepLimit Stepper::next_time_step() const {
   TimeStepLimit limit = time_step_limit(world_, pipeline_, settings_.time_step);
+  if (implicit_solid_ && settings_.time_step.adaptive) {
+    const TimeStepLimit l = implicit_solid_->time_step_limit(world_);
+    if (l.dt < limit.dt) limit = l;
+  }
   if (dt_scale_ < 1.0) limit = {limit.dt * dt_scale_, "rollback"};
   return limit;
 }
@@ -173,8 +181,9 @@ bool Stepper::advance(double dt, StepReport& report) {
   }
   t.explicit_terms += seconds_since(t0);
   t0 = Clock::now();
-  report.solid_substeps = advance_solids(dt);
+  const bool solids_advanced = advance_solids(dt, report);
   t.solids += seconds_since(t0);
+  if (!solids_advanced) return false;
   t0 = Clock::now();
   move_explicitly(dt, acc_, report.solid_substeps == 0);
   collision_.apply();
@@ -211,6 +220,7 @@ bool Stepper::advance(double dt, StepReport& report) {
 
   t0 = Clock::now();
   projection_.correct(dt);
+  if (implicit_solid_) record_pressure_kick(dt);
   shifting_.shift(world_, neighbors_);  // the lists reach re_max + skin > the gradient radius
   if (world_.domain.any_periodic()) {
     for (auto& x : p.position) world_.domain.wrap(x);
@@ -257,18 +267,37 @@ double Stepper::displacement_since(const std::vector<Vec3>& before) const {
   return finite ? std::sqrt(max_d2) : std::numeric_limits<double>::infinity();
 }
 
-int Stepper::advance_solids(double dt) {
+bool Stepper::advance_solids(double dt, StepReport& report) {
+  report.solid_substeps = 0;
+  if (!has_solids_) return true;
+  auto& p = world_.particles;
+  const auto n = static_cast<Index>(p.size());
+  if (implicit_solid_) {
+    // One backward-Euler step of the solids; walls and tools then move over the whole step.
+    const ImplicitSolid::Report r = implicit_solid_->advance(world_, neighbors_, dt);
+    report.solid_substeps = 1;
+    report.solid_iterations = r.iterations;
+    report.solid_residual = r.residual;
+    if (!r.converged) {
+      report.failure = r.failure;
+      return false;
+    }
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (!moves_freely(p.kind[i]) && p.kind[i] != ParticleKind::Solid) {
+        p.position[i] += p.velocity[i] * dt;
+      }
+    }
+    return true;
+  }
   // Elastic waves need a far smaller step than the fluid: the solids (and, so that they meet
   // them where they are, the walls and tools) advance in sub-steps of the largest size every
   // effect allows, with symplectic Euler; the fluid waits for the pressure step.
-  if (!has_solids_) return 0;
   // After a rollback the sub-step shrinks with the step (dt_scale_): an unstable solid recovers.
   double h = dt;
   for (const auto& e : pipeline_) h = std::min(h, dt_scale_ * e->solid_time_step_limit(world_).dt);
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / h - 1e-9)));
   h = dt / substeps;
-  auto& p = world_.particles;
-  const auto n = static_cast<Index>(p.size());
   for (int s = 0; s < substeps; ++s) {
     const SolidContext ctx{world_, neighbors_, h, dt, s, substeps};
     solid_acc_.assign(n, Vec3::Zero());
@@ -280,7 +309,21 @@ int Stepper::advance_solids(double dt) {
       p.position[i] += p.velocity[i] * h;
     }
   }
-  return substeps;
+  report.solid_substeps = substeps;
+  return true;
+}
+
+// The correction kicked the solid particles like the fluid (u += du, x += du dt); an implicit
+// solid's damping must not count that displacement as the solid's own motion.
+void Stepper::record_pressure_kick(double dt) {
+  auto& p = world_.particles;
+  const std::vector<Vec3>& du = projection_.velocity_change();
+  std::vector<Vec3>& kick = p.vector_field(ImplicitSolid::kPressureKick);
+  const auto n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (p.kind[i] == ParticleKind::Solid) kick[i] = du[i] * dt;
+  }
 }
 
 void Stepper::move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls) {

@@ -231,6 +231,9 @@ struct CaseResult {
   int surface_materials = 0;
   int max_iterations = 0;
   int rollbacks = 0;
+  long solid_iterations = 0;      // implicit solid: L-BFGS iterations over the timed steps
+  int max_solid_iterations = 0;   // in one step
+  double max_solid_residual = 0;  // its largest final relative residual
   // Each effect of the pipeline timed alone (time_effects): seconds per step of its
   // add_acceleration + end_step, best of 3.
   static constexpr int kMaxEffects = 12;
@@ -335,6 +338,9 @@ CaseResult run_case(const CaseSpec& spec, const Options& o, double target_second
       ++steps;
       r.max_iterations = std::max(r.max_iterations, rep.solver_iterations);
       r.rollbacks += rep.rollbacks;
+      r.solid_iterations += rep.solid_iterations;
+      r.max_solid_iterations = std::max(r.max_solid_iterations, rep.solid_iterations);
+      r.max_solid_residual = std::max(r.max_solid_residual, rep.solid_residual);
     }
     r.step_wall = since(t0);
     r.steps = steps;
@@ -496,6 +502,14 @@ void print_tables(const std::vector<CaseResult>& results) {
                 d.psteps_per_s, d.rtf, r.max_iterations, d.peak_mb, d.bpp_load, d.bpp_peak,
                 d.bpp_est);
   }
+  for (const auto& r : results) {
+    if (!r.ok || r.solid_iterations == 0) continue;
+    std::printf(
+        "%-15s %8.5g implicit solid: %.2f iterations per step (max %d), largest final "
+        "residual %.3g, %.3g ms per step\n",
+        r.scene, r.spacing, static_cast<double>(r.solid_iterations) / r.steps,
+        r.max_solid_iterations, r.max_solid_residual, 1e3 * r.solids / r.steps);
+  }
   static const char* names[kParts] = {"nbr",  "expl",   "solids",  "ppe_asm", "ppe_sol",
                                       "corr", "output", "surface", "other"};
   std::printf("\nphase split: %% of wall | microseconds per particle-step\n");
@@ -555,13 +569,13 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
          "pct_other,us_neighbors,us_explicit,us_solids,us_ppe_assembly,us_ppe_solve,us_correction,"
          "us_output,us_surface,us_other,us_total,vtu_frame_s,surface_frame_s,peak_rss_mib,"
          "bytes_per_particle_load,bytes_per_particle_peak,bytes_per_particle_estimate,"
-         "us_effects,status\n";
+         "us_effects,solid_iterations_per_step,max_solid_residual,status\n";
   for (const auto& r : results) {
     if (!r.ok) {
       std::string e = r.error;
       std::replace(e.begin(), e.end(), '"', '\'');
       out << (r.scene[0] ? r.scene : "?") << "," << r.dimension << "," << r.spacing
-          << std::string(39, ',') << "\"failed: " << e << "\"\n";
+          << std::string(41, ',') << "\"failed: " << e << "\"\n";
       continue;
     }
     const Derived d = derive(r);
@@ -576,7 +590,8 @@ void write_csv(const std::string& path, const std::vector<CaseResult>& results, 
     for (int k = 0; k < r.effects; ++k) {  // "name=us;name=us": per particle-step, timed alone
       out << (k ? ";" : "") << r.effect_name[k] << "=" << 1e6 * r.effect_time[k] / r.particles;
     }
-    out << "\",ok\n";
+    out << "\"," << static_cast<double>(r.solid_iterations) / std::max(1L, r.steps) << ","
+        << r.max_solid_residual << ",ok\n";
   }
 }
 

@@ -182,6 +182,11 @@ int main(int argc, char** argv) {
         summary.phase.ppe_assembly, summary.phase.ppe_solve, summary.phase.correction,
         summary.output_time, summary.phase.surface, scene.stepper->neighbor_builds(),
         args.out.c_str());
+    if (summary.solid_iterations > 0) {
+      std::printf("implicit solid: %.2f iterations per step, largest final residual %.3g\n",
+                  static_cast<double>(summary.solid_iterations) / summary.steps,
+                  summary.max_solid_residual);
+    }
     if (summary.surfaces > 0) {
       std::printf("surfaces: %d built, %.1f ms each; a step takes %.1f ms on average\n",
                   summary.surfaces, 1e3 * summary.phase.surface / summary.surfaces,

@@ -6,7 +6,8 @@
 // accounted for (still simulated, or removed when it left the domain, with an event), the breach
 // bleeding (a bleeding_start event, leaked volume > 0), and rollbacks explained. Measured: the
 // mean pressure peaks at 6.0 kPa at t = 0.047 s, in the hold; the cut run leaks 69 of 156 blood
-// particles' area, 38 particles leave the domain, one rollback (1.8 s).
+// particles' area, 38 particles leave the domain, one rollback (1.8 s). It runs with both
+// integrators of the wall (the implicit one at fluid steps of up to 2 ms).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,11 +25,16 @@ const std::string kScene = std::string(MPS_SOURCE_DIR) + "/config/scenes/vessel_
 constexpr double kJaw = 0.0105 - 0.005;  // the jaw's frame starts 0.5 mm above the ring
 constexpr double kEnd = 0.1;
 
-std::vector<std::string> squeeze(const std::string& cuts) {
+std::vector<std::string> squeeze(const std::string& cuts, const std::string& integrator) {
   const std::string jaw = std::to_string(kJaw);
-  return {"tools[1].trajectory=[{t: 0.04, position: [0.0, " + jaw +
-              "]}, {t: 0.1, position: [0.0, " + jaw + "]}]",
-          "effects[0].cuts=" + cuts};
+  std::vector<std::string> sets = {"tools[1].trajectory=[{t: 0.04, position: [0.0, " + jaw +
+                                       "]}, {t: 0.1, position: [0.0, " + jaw + "]}]",
+                                   "effects[0].cuts=" + cuts};
+  if (integrator == "implicit") {
+    sets.push_back("effects[0].integrator=implicit");
+    sets.push_back("time_step.max_dt=0.002");
+  }
+  return sets;
 }
 
 double mean_blood_pressure(const mps::World& w) {
@@ -44,8 +50,9 @@ double mean_blood_pressure(const mps::World& w) {
 
 // The time of the highest mean blood pressure of the intact squeeze, averaged over 2 ms windows
 // (the pressure of one step is noisy: contact and wall waves).
-double peak_pressure_time(double& peak) {
-  mps::Scene scene = mps::load_scene(kScene, mps::EffectRegistry::builtin(), squeeze("[]"));
+double peak_pressure_time(double& peak, const std::string& integrator) {
+  mps::Scene scene =
+      mps::load_scene(kScene, mps::EffectRegistry::builtin(), squeeze("[]", integrator));
   mps::World& w = *scene.world;
   constexpr double kWindow = 0.002;
   double sum = 0.0, window_start = 0.0, best_time = 0.0;
@@ -67,16 +74,19 @@ double peak_pressure_time(double& peak) {
   return best_time;
 }
 
-TEST(CutAtPeakPressure, BleedsAndAccountsForEveryParticle) {
+class CutAtPeakPressure : public testing::TestWithParam<std::string> {};
+
+TEST_P(CutAtPeakPressure, BleedsAndAccountsForEveryParticle) {
   double peak = 0.0;
-  const double t_cut = peak_pressure_time(peak);
+  const double t_cut = peak_pressure_time(peak, GetParam());
   std::printf("intact 5 mm squeeze: mean blood pressure peaks at %.4g Pa at t = %.4f s\n", peak,
               t_cut);
   EXPECT_GT(peak, 1000.0) << "the squeeze did not pressurise the blood";
 
   char cut[128];
   std::snprintf(cut, sizeof cut, "[{t: %.5f, point: [0.0085, 0.0], radius: 0.0025}]", t_cut);
-  mps::Scene scene = mps::load_scene(kScene, mps::EffectRegistry::builtin(), squeeze(cut));
+  mps::Scene scene =
+      mps::load_scene(kScene, mps::EffectRegistry::builtin(), squeeze(cut, GetParam()));
   mps::World& w = *scene.world;
   const mps::Bleeding* bleeding = mps::Bleeding::of(scene.stepper->pipeline());
   ASSERT_NE(bleeding, nullptr);
@@ -129,5 +139,8 @@ TEST(CutAtPeakPressure, BleedsAndAccountsForEveryParticle) {
   EXPECT_LT(max_speed, 10.0);
   EXPECT_TRUE(rollbacks_explained);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, CutAtPeakPressure, testing::Values("explicit", "implicit"),
+                         [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace

@@ -4,11 +4,14 @@
 // accounted for (removed when it left the domain, with particles_left_domain events), the wall
 // tearing for good (broken bonds never heal: damage only grows), and the step count bounded
 // (torn debris thrown out of the domain is removed instead of stretching the neighbour grid and
-// the time step; measured 1,716 steps against 528 untorn).
+// the time step; measured 1,716 steps against 528 untorn). It runs with both integrators of the
+// wall: explicit sub-steps, and the implicit step (rupture checked on each converged step, the
+// step solved again without the broken bonds) at fluid steps of up to 2 ms.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "mps_sim/effects/elasticity.hpp"
 #include "mps_sim/scene/effect_registry.hpp"
@@ -16,10 +19,17 @@
 
 namespace {
 
-TEST(VesselRupture, TornVesselRunsToTheEndAndAccountsForEveryParticle) {
+class VesselRupture : public testing::TestWithParam<std::string> {};
+
+TEST_P(VesselRupture, TornVesselRunsToTheEndAndAccountsForEveryParticle) {
+  std::vector<std::string> sets = {"effects[0].rupture_strain=0.05"};
+  if (GetParam() == "implicit") {
+    sets.push_back("effects[0].integrator=implicit");
+    sets.push_back("time_step.max_dt=0.002");
+  }
   mps::Scene scene =
       mps::load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/vessel_section_2d.yaml",
-                      mps::EffectRegistry::builtin(), {"effects[0].rupture_strain=0.05"});
+                      mps::EffectRegistry::builtin(), sets);
   mps::World& w = *scene.world;
   const mps::Elasticity* elasticity = nullptr;
   for (const auto& e : scene.stepper->pipeline()) {
@@ -57,5 +67,8 @@ TEST(VesselRupture, TornVesselRunsToTheEndAndAccountsForEveryParticle) {
     if (HasFailure()) break;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, VesselRupture, testing::Values("explicit", "implicit"),
+                         [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace

@@ -118,7 +118,13 @@ TEST(AllocationCounter, SeesAnAllocation) {
 //  - the 3D dam break: fluid, walls, free surface, Jacobi CG, the neighbour lists rebuilt and the
 //    particles reordered within the counted steps;
 //  - the vessel (l0 = 1.5 mm): the elastic wall with its sub-steps, blood, the jaw's contact,
-//    the inlet and the outlet;
+//    the inlet and the outlet; and with the implicit wall at 5 ms steps (the jaw pressing in
+//    through the counted steps: L-BFGS, CHOLMOD solves, the contact's preconditioner updates).
+//    A step whose size left [h0 / 1.5, 1.5 h0] of the factorised one refactorises H0, and
+//    cholmod_factorize allocates its own workspace; a step that fails to converge and is rolled
+//    back writes its reason. Up to 4 of the 30 counted steps may do either (measured: 4, 25
+//    allocations); every L-BFGS iteration's solve allocates nothing (it reallocated CHOLMOD's
+//    workspace with three right-hand sides, 30 of 30 steps);
 //  - the 2D bubble: two fluids, surface tension and the capillary pressure's second solve;
 //  - the spinnability block: the viscoelastic effect (log-conformation, the traction-free
 //    surface pressure), surface tension, particle shifting, the wall push-out and two moving
@@ -144,11 +150,18 @@ TEST_P(StepAllocations, StepsAllocateNothing) {
 INSTANTIATE_TEST_SUITE_P(ShippedScenes, StepAllocations,
                          ::testing::Values(SceneCase{"dam_break_3d.yaml", {"spacing=0.025"}, 0},
                                            SceneCase{"vessel.yaml", {"spacing=0.0015"}, 0},
+                                           SceneCase{"vessel.yaml",
+                                                     {"spacing=0.0015", "time_step.max_dt=0.005",
+                                                      "effects[1].integrator=implicit"},
+                                                     4},
                                            SceneCase{"bubble_2d.yaml", {}, 0},
                                            SceneCase{"spinnability.yaml", {"spacing=0.0014"}, 1}),
                          [](const auto& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));
+                           for (const auto& o : info.param.overrides) {
+                             if (o.find("implicit") != std::string::npos) name += "implicit";
+                           }
                            name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
                            return name;
                          });

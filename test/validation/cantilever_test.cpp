@@ -13,6 +13,11 @@
 // error has settled and what remains is the clamp and shear. Deflection within 8 %, period within
 // 5 %. With the linear gradient (gradient: linear) the same beam is 21 % too soft: the test would
 // catch a regression to it.
+//
+// The implicit integrator (integrator: implicit) reaches the static deflection by backward-Euler
+// steps of 5 ms (a quarter period: the oscillation is damped out within the run) on the same
+// bonds and energy: within the same 8 % of theory, and within 1 % of the explicit run's mean
+// (the two differ by the solve's residual and the explicit mean's finite record).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,13 +32,14 @@ namespace {
 constexpr double kL = 0.1, kH = 0.01, kSpacing = 0.00125;  // 80 x 8 particles
 constexpr double kE = 1.0e8, kNu = 0.3, kRho = 1000.0, kG = 9.81;
 
-std::string scene_text(const std::string& strain) {
+std::string scene_text(const std::string& strain, const std::string& integrator = "explicit",
+                       double dt = 2.0e-4) {
   char buf[2048];
   std::snprintf(buf, sizeof buf, R"(
 name: cantilever
 dimension: 2
 spacing: %g
-time_step: {mode: fixed, dt: 2.0e-4}
+time_step: {mode: fixed, dt: %g}
 materials:
   steel_like: {behaviour: elastic_solid, density: %g, youngs_modulus: %g, poisson_ratio: %g}
   clamp: {behaviour: fixed_wall}
@@ -42,10 +48,10 @@ bodies:
   - {name: clamp, material: clamp, shape: box, min: [-0.01, 0.0], max: [0.0, %g], fill: block}
 effects:
   - {type: gravity, g: [0.0, %g]}
-  - {type: elasticity, anchors: [clamp], volumetric_strain: %s}
+  - {type: elasticity, anchors: [clamp], volumetric_strain: %s, integrator: %s}
 domain: {min: [-0.05, -0.1], max: [0.25, 0.1]}
 )",
-                kSpacing, kRho, kE, kNu, kL, kH, kH, -kG, strain.c_str());
+                kSpacing, dt, kRho, kE, kNu, kL, kH, kH, -kG, strain.c_str(), integrator.c_str());
   return buf;
 }
 
@@ -53,9 +59,10 @@ struct Trace {
   std::vector<double> t, y;
 };
 
-Trace run(const std::string& strain, double duration) {
-  mps::Scene scene =
-      mps::load_scene_text(scene_text(strain), "cantilever", mps::EffectRegistry::builtin(), {});
+Trace run(const std::string& strain, double duration, const std::string& integrator = "explicit",
+          double dt = 2.0e-4) {
+  mps::Scene scene = mps::load_scene_text(scene_text(strain, integrator, dt), "cantilever",
+                                          mps::EffectRegistry::builtin(), {});
   auto& w = *scene.world;
   Trace tr;
   while (w.time < duration) {
@@ -92,10 +99,16 @@ void analyse(const Trace& tr, double& mean, double& period) {
                : 0.0;
 }
 
+double beam_theory_deflection() {
+  const double e_plane = kE / (1.0 - kNu * kNu);
+  const double inertia = kH * kH * kH / 12.0;
+  return kRho * kG * kH * std::pow(kL, 4) / (8.0 * e_plane * inertia);
+}
+
 TEST(Cantilever, StaticDeflectionAndPeriodMatchBeamTheory) {
   const double e_plane = kE / (1.0 - kNu * kNu);
   const double inertia = kH * kH * kH / 12.0;
-  const double deflection = kRho * kG * kH * std::pow(kL, 4) / (8.0 * e_plane * inertia);
+  const double deflection = beam_theory_deflection();
   const double period =
       2.0 * M_PI / (1.8751 * 1.8751) * kL * kL * std::sqrt(kRho * kH / (e_plane * inertia));
   // Two whole periods (the mean is taken over whole periods of the simulated motion).
@@ -106,6 +119,22 @@ TEST(Cantilever, StaticDeflectionAndPeriodMatchBeamTheory) {
               -mean, deflection, measured_period, period);
   EXPECT_NEAR(-mean, deflection, 0.08 * deflection);
   EXPECT_NEAR(measured_period, period, 0.05 * period);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cantilever, ImplicitStepsReachTheStaticDeflection) {
+  const double deflection = beam_theory_deflection();
+  const Trace tr = run("deformation_gradient", 0.12, "implicit", 5.0e-3);
+  const double tip = -tr.y.back();
+  // Settled: the last two steps differ by far less than the tolerance.
+  const double change = std::abs(tr.y.back() - tr.y[tr.y.size() - 2]);
+  std::printf("implicit cantilever: tip deflection %.4g m (theory %.4g), last step moved %.2g m\n",
+              tip, deflection, change);
+  EXPECT_LT(change, 1e-3 * deflection);
+  EXPECT_NEAR(tip, deflection, 0.08 * deflection);
 }
 
 }  // namespace

@@ -32,6 +32,8 @@ struct RunSummary {
   std::size_t particles_left = 0;      // particles that left the domain (removed, with events)
   std::size_t particles_released = 0;  // released by an effect (the air of a burst bubble)
   int max_solver_iterations = 0;
+  long solid_iterations = 0;        // implicit solid: L-BFGS iterations, all steps
+  double max_solid_residual = 0.0;  // its largest final relative residual
   double max_density_error = 0.0;
   std::size_t fluid = 0, solid = 0, wall = 0, dummy = 0;
   std::size_t particles() const { return fluid + solid + wall + dummy; }

@@ -33,8 +33,27 @@
 // Damping (`damping`, m^2/s): a Kelvin-Voigt-like viscosity on the bonds, nu_d lap(u) with the
 // MPS Laplacian over bonded neighbours; it damps relative motion only.
 //
-// The solid is advanced in sub-steps (Stepper::advance_solids): this effect bounds the sub-step
-// by the longitudinal wave speed, dt_s = courant l0 / sqrt((lambda + 2G) / rho).
+// Integrator (`integrator`):
+//  - explicit (default): symplectic-Euler sub-steps inside each fluid step
+//    (Stepper::advance_solids) with the forces above (add_solid_acceleration); this effect bounds
+//    the sub-step by the longitudinal wave speed, dt_s = courant l0 / sqrt((lambda + 2G) / rho);
+//  - implicit: one backward-Euler step per fluid step (ImplicitSolid,
+//    elasticity/implicit_solid.hpp) to the relative force residual `tolerance` in at most
+//    `max_iterations` L-BFGS iterations with `history` pairs; it minimises energy() below, so it
+//    needs the deformation-gradient trace.
+//
+// The energy of the implicit step (energy(), elasticity/elastic_energy.cpp) is the stored energy
+// of the same stress on the same bonds, written so that its gradient is exact (a line search needs
+// the force to be minus the derivative of the energy it measures):
+//  - F_i = I + sum_j (x_ij - X_ij) c_ij^T with X_ij from double-precision reference positions
+//    (exactly I at rest; the single-precision c_ij alone leave a self-stress of ~1e-7 E);
+//  - hourglass: each bond's error u_ij = (F_i + F_j - 2 I) X_ij - 2 (x_ij - X_ij) read along the
+//    bond, g_ij = u_ij . x_ij / |x_ij|, stores phi_ij = C_ij w_ij g_ij^2 / (4 |X_ij|^2),
+//    C = hourglass E V / (2 n0) (pair mean), differentiated through F_i, F_j and the bond's
+//    direction as well (the explicit force above is Ganzenmueller's, with F held fixed);
+//  - damping: the Rayleigh dissipation (h/2) sum_pairs D_ij |v_j - v_i|^2 with the pair-symmetric
+//    D_ij = nu_d V w_ij (rho_i a_i + rho_j a_j) / 2 (a_i: i's Laplacian coefficient), where the
+//    explicit force uses i's own a_i (the same inside a uniform solid, not at its surface).
 //
 // Rupture (section 6, "rupture and bleeding"; off unless a key below is set). The reference bonds
 // are the links that carry stress, so rupture lives here: a broken bond is removed from the sums
@@ -43,7 +62,8 @@
 // bonds (like a surface particle's one-sided fit), so its F stays exact for uniform deformation.
 // A bond breaks
 //  - by strain (`rupture_strain`, > 0): when its stretch |x_ij| / |X_ij| - 1 exceeds the threshold
-//    (the critical-stretch criterion of bond-based peridynamics), checked at every sub-step;
+//    (the critical-stretch criterion of bond-based peridynamics), checked at every sub-step (and
+//    after each implicit solve, see ImplicitSolid);
 //  - by a cut: `cuts: [{t, point, radius}]` in the scene (applied at the first sub-step at or after
 //    t), or cut() from outside (the ROS node's ~cut service). A cut breaks exactly the bonds that
 //    pass within `radius` of `point` (the segment x_i-x_j, current positions, comes that close):
@@ -81,6 +101,12 @@ class Elasticity : public Effect {
       double radius;  // m
     };
     std::vector<Cut> cuts;  // timed cuts, in time order
+    enum class Integrator { Explicit, Implicit };
+    Integrator integrator = Integrator::Explicit;
+    // integrator: implicit (ImplicitSolid)
+    double tolerance = 1e-2;   // max residual force / the largest force on a particle
+    int max_iterations = 200;  // L-BFGS iterations per solve before the step fails
+    int history = 6;           // L-BFGS pairs kept
   };
 
   // Particle fields: the bonded id (-1: not bonded), and two output fields for ParaView/RViz.
@@ -102,6 +128,43 @@ class Elasticity : public Effect {
   int cut(World& world, const Vec3& point, double radius);
   std::size_t bonds() const { return bond_other_.size() / 2; }  // reference bonds (pairs)
   std::size_t broken_bonds() const { return broken_total_; }
+  const Settings& settings() const { return settings_; }
+
+  // ---- What the implicit integrator (ImplicitSolid) needs ----
+  // Bonded ids: every solid particle, then the anchor particles bonded to one. Valid once the
+  // bonds are built (begin_step).
+  Index ids() const { return static_cast<Index>(index_of_id_.size()); }
+  Index particle_of_id(Index k) const { return index_of_id_[k]; }  // -1: left the domain
+  bool moves(Index k) const { return moves_[k] != 0; }  // a solid particle still simulated
+  Index material_of_id(Index k) const { return stress_material_[k]; }  // an anchor: its solid's
+  double mass_of_id(const World& world, Index k) const;
+  // The reference bonds from the positions now, unless built already (the implicit stepper builds
+  // them before its first step, so that rolling that step back keeps them).
+  void build_reference(World& world);
+  // The start of a step: the bonds are built on the first call, each id is located (particles
+  // are reordered between steps) and the timed cuts due by now are applied.
+  void begin_step(World& world, const NeighborSearch& neighbors);
+  // The stored energy at positions x (by id): St Venant-Kirchhoff and hourglass, plus the damping
+  // term (h/2) sum_pairs D_ij |v_j - v_i|^2 if velocities v (by id) are given (see the header);
+  // writes its gradient (N, by id; moving ids only) to gradient. Keeps F and P for
+  // write_output_fields. Deformation-gradient trace only.
+  double energy(const World& world, const std::vector<Vec3>& x, const std::vector<Vec3>* v,
+                double h, std::vector<Vec3>& gradient);
+  // The von Mises stress, strain and damage fields from the last energy() call.
+  void write_output_fields(World& world) const;
+  // Breaks the bonds stretched beyond rupture_strain at the particles' positions now (counted in
+  // the step's wall_ruptured event); returns how many broke.
+  int break_overstretched_bonds(World& world);
+  // The bond graph (CSR by id, one direction per entry), and bond b's (of id k) scalar Laplacian
+  // weight V w (a_k + a_j) / 2 (m) with the Laplacian coefficients a of the reference
+  // configuration (before any refit): D_kj / (nu_d rho) for one material.
+  const std::vector<int>& bond_start() const { return bond_start_; }
+  const std::vector<Index>& bond_other() const { return bond_other_; }
+  const std::vector<char>& bond_intact() const { return bond_intact_; }
+  double reference_bond_laplacian(Index k, int b) const {
+    return 0.5 * volume_ * bond_w_[b] *
+           (reference_laplacian_coefficient_[k] + reference_laplacian_coefficient_[bond_other_[b]]);
+  }
 
  private:
   struct Bond {
@@ -112,7 +175,22 @@ class Elasticity : public Effect {
     int reverse;  // index of the bond j -> i
   };
   void build_bonds(World& world, const NeighborSearch& neighbors);
+  // The explicit sub-step's F_i and P_i for every bonded id; the output fields too if outputs is
+  // set.
   void update_deformation(World& world, bool outputs);
+  // Id k's output fields (particle i) from F_k and P_k.
+  void write_output_fields_of(Index k, Index i, std::vector<double>& von_mises,
+                              std::vector<double>& strain, std::vector<double>& damage) const;
+  // The three passes of energy(): F and P (returns the strain energy); the hourglass and damping
+  // terms (returns their energy, writes their direct gradient, adds the hourglass's dE/dF); the
+  // gradient through F.
+  double deformation_and_stress(const World& world, const std::vector<Vec3>& x);
+  double hourglass_and_damping(const World& world, const std::vector<Vec3>& x,
+                               const std::vector<Vec3>* v, double h, std::vector<Vec3>& gradient);
+  void add_stress_gradient(std::vector<Vec3>& gradient) const;
+  // Id k's damping and hourglass coefficients of energy() (from its material and Laplacian
+  // coefficient).
+  void update_pair_coefficients(const World& world, Index k);
   // Where each id is now (particles are reordered between steps); an id whose particle left the
   // domain (removed by the stepper) loses its bonds and stops moving.
   void locate_ids(World& world);
@@ -148,6 +226,12 @@ class Elasticity : public Effect {
   Vec3 ruptured_sum_ = Vec3::Zero();
   std::vector<PendingEvent> pending_;  // cuts of this step, emitted at its end
   std::vector<double> n_reference_, trace_calibration_, laplacian_coefficient_;
+  // energy()'s (implicit integrator).
+  double volume_ = 0.0;                                  // V = l0^d
+  std::vector<Vec3> reference_position_;                 // X_i (double precision)
+  std::vector<double> reference_laplacian_coefficient_;  // a_i before any refit
+  std::vector<double> damping_coefficient_;    // rho_i a_i (D_ij = nu_d V w (.._i + .._j) / 2)
+  std::vector<double> hourglass_coefficient_;  // C_i = hourglass E V / (2 n0)
   std::vector<Index>
       stress_material_;      // whose E and nu an id's stress uses (anchors: a neighbour's)
   std::vector<char> moves_;  // solid (1) or anchor (0)
@@ -156,6 +240,7 @@ class Elasticity : public Effect {
   std::vector<Index> index_of_id_;
   std::vector<Vec3> position_of_id_, velocity_of_id_;
   std::vector<Mat3> deformation_, piola_;  // F_i and P_i
+  std::vector<Mat3> energy_gradient_f_;    // energy(): dE/dF_i, V P_i and the hourglass's share
 };
 
 }  // namespace mps

@@ -42,6 +42,8 @@ class PressureProjection {
   void solve(double dt, PressureReport& report);
   // Eq. 27: u += -dt / rho grad p, x += that times dt.
   void correct(double dt);
+  // The last correction's velocity change of every particle (m/s; zero on walls).
+  const std::vector<Vec3>& velocity_change() const { return du_; }
 
   const PressureSettings& settings() const { return settings_; }
   std::string solver_name() const { return solver_->name(); }

@@ -61,8 +61,12 @@ struct StepReport {
   std::size_t particles_left = 0;      // fluid and elastic particles removed: they left the domain
   std::size_t particles_released = 0;  // removed because an effect released them (burst air)
   int solid_substeps = 0;              // elastic sub-steps inside this step (0: no solids)
+  int solid_iterations = 0;            // implicit solid: L-BFGS iterations of this step
+  double solid_residual = 0.0;         // implicit solid: its final relative force residual
   PhaseTimes phase;
 };
+
+class ImplicitSolid;
 
 class SimulationFailure : public std::runtime_error {
  public:
@@ -72,6 +76,7 @@ class SimulationFailure : public std::runtime_error {
 class Stepper {
  public:
   Stepper(World& world, Pipeline pipeline, StepperSettings settings);
+  ~Stepper();
 
   // Advances the world by one step of at most max_dt (to land on a sync time). Throws
   // SimulationFailure (state restored) if even the smallest step fails.
@@ -100,13 +105,17 @@ class Stepper {
   // The lists hold every pair within re_max now: same layout, nobody moved skin / 2 (false if a
   // position is not finite).
   bool lists_still_valid() const;
-  int advance_solids(double dt);
+  // The solids (and walls, tools) from t to t + dt: explicit sub-steps, or one implicit step.
+  // False if the implicit step failed (report.failure says why).
+  bool advance_solids(double dt, StepReport& report);
   void move_explicitly(double dt, const std::vector<Vec3>& acc, bool move_walls);
+  void record_pressure_kick(double dt);  // the correction's displacement of an implicit solid
   bool state_is_sane(double dt, StepReport& report) const;
 
   World& world_;
   Pipeline pipeline_;
   StepperSettings settings_;
+  std::unique_ptr<ImplicitSolid> implicit_solid_;  // elasticity integrator: implicit (else null)
   NeighborSearch neighbors_;
   PressureProjection projection_;  // n*, surface, PPE, solve, correction (Eq. 27-28)
   ParticleCollision collision_;    // after the explicit move
