@@ -1,8 +1,9 @@
 // The implicit elastic solid (ImplicitSolid, elasticity integrator: implicit), on small blocks
 // without fluid:
 //  - its objective's gradient is the backward-Euler residual M (x - x^) / h^2 minus the force of
-//    the explicit sub-steps (elasticity with hourglass and damping, contact) at the same state,
-//    and it is the derivative of the objective (central finite differences);
+//    the explicit sub-steps (stress and contact) at the same state, its damping the explicit
+//    damping inside the solid, and it is the derivative of the objective (central finite
+//    differences, with hourglass and damping);
 //  - a step without external work never increases the energy (kinetic + stored): backward Euler
 //    on a convex energy dissipates;
 //  - after a cut the broken bonds carry no force (moving one side of a full cut leaves the other
@@ -98,16 +99,27 @@ std::vector<Vec3> by_id(const Elasticity& el, const std::vector<Vec3>& field) {
   return out;
 }
 
-TEST(ImplicitSolid, GradientIsTheExplicitForceAndTheEnergysDerivative) {
-  Scene s = load_scene_text(kBlock3d, "implicit_block", EffectRegistry::builtin(), {});
-  World& w = *s.world;
-  Elasticity& el = effect_of<Elasticity>(s);
-  Contact& contact = effect_of<Contact>(s);
-  const auto solid = ImplicitSolid::create(w, s.stepper->pipeline());
-  ASSERT_NE(solid, nullptr);
-  const double h = 2e-3;
+// The pressed 3D block after one implicit step, and a trial state near its solution with every
+// term active: x (by id), the step's x_n and v_n (by id), and the objective's gradient at x.
+struct PressedBlock {
+  explicit PressedBlock(Scene s) : scene(std::move(s)) {}
+  Scene scene;
+  std::unique_ptr<ImplicitSolid> solid;
+  NeighborSearch neighbors;
+  std::vector<Vec3> x0, v0;  // every particle at the start of the step
+  std::vector<Vec3> x, xn, vn, gradient;
+  double objective = 0.0;
+  static constexpr double kH = 2e-3;
+};
+
+PressedBlock pressed_block(const std::vector<std::string>& sets) {
+  PressedBlock b(load_scene_text(kBlock3d, "implicit_block", EffectRegistry::builtin(), sets));
+  World& w = *b.scene.world;
+  Elasticity& el = effect_of<Elasticity>(b.scene);
+  b.solid = ImplicitSolid::create(w, b.scene.stepper->pipeline());
+  EXPECT_NE(b.solid, nullptr);
   EventLog events;
-  w.tools.prepare_step(w, h, events);  // the probe moves down at 39 mm/s
+  w.tools.prepare_step(w, PressedBlock::kH, events);  // the probe moves down at 39 mm/s
   // A state with strain, motion and the probe pressing in: random displacements and velocities.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -120,74 +132,156 @@ TEST(ImplicitSolid, GradientIsTheExplicitForceAndTheEnergysDerivative) {
     p.position[i] += 1e-5 * Vec3(u(rng), u(rng), u(rng));
     p.velocity[i] = 0.02 * Vec3(u(rng), u(rng), u(rng));
   }
-  const NeighborSearch neighbors = neighbours_of(w);
-  const std::vector<Vec3> x0 = p.position, v0 = p.velocity;
-  const ImplicitSolid::Report r = solid->advance(w, neighbors, h);
-  ASSERT_TRUE(r.converged) << r.failure;
-  const std::vector<Vec3> xn = by_id(el, x0), vn = by_id(el, v0);
-  // A trial state near the solution, every term active.
-  std::vector<Vec3> x = by_id(el, p.position);
+  b.neighbors = neighbours_of(w);
+  b.x0 = p.position;
+  b.v0 = p.velocity;
+  const ImplicitSolid::Report r = b.solid->advance(w, b.neighbors, PressedBlock::kH);
+  EXPECT_TRUE(r.converged) << r.failure;
+  b.xn = by_id(el, b.x0);
+  b.vn = by_id(el, b.v0);
+  b.x = by_id(el, p.position);
   for (Index k = 0; k < el.ids(); ++k) {
-    if (el.moves(k)) x[k] += 5e-6 * Vec3(u(rng), u(rng), u(rng));
+    if (el.moves(k)) b.x[k] += 5e-6 * Vec3(u(rng), u(rng), u(rng));
   }
-  std::vector<Vec3> g(el.ids());
-  const double e0 = solid->objective(w, x, g);
+  b.gradient.resize(el.ids());
+  b.objective = b.solid->objective(w, b.x, b.gradient);
+  return b;
+}
 
-  // The explicit sub-step's forces at the same state: solids at x with v = (x - x_n) / h, the
-  // tools and anchors at the end of the step.
+// Without hourglass and damping the implicit step's elastic energy is the explicit sub-steps'
+// stress on the same bonds: its gradient is the backward-Euler residual M (x - x^) / h^2 minus the
+// explicit force (stress and contact) at the same state (solids at x with v = (x - x_n) / h, tools
+// and anchors at the end of the step). Error budget: the explicit F sums x_ij c_ij with the
+// single-precision c_ij (relative rounding 6e-8 on each of ~60 bonds of up to 2.1 l0: ~1e-6 in F),
+// the implicit one (x_ij - X_ij) c_ij: against strains of ~1e-2 here, 1e-4 of the largest force.
+TEST(ImplicitSolid, GradientIsTheExplicitStressAndContactForce) {
+  PressedBlock b = pressed_block({"effects[0].hourglass=0", "effects[0].damping=0"});
+  World& w = *b.scene.world;
+  Elasticity& el = effect_of<Elasticity>(b.scene);
+  Contact& contact = effect_of<Contact>(b.scene);
+  const double h = PressedBlock::kH;
+  auto& p = w.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == ParticleKind::Wall) p.position[i] = x0[i] + h * v0[i];
+    if (p.kind[i] == ParticleKind::Wall) p.position[i] = b.x0[i] + h * b.v0[i];
   }
   for (Index k = 0; k < el.ids(); ++k) {
     if (!el.moves(k)) continue;
-    p.position[el.particle_of_id(k)] = x[k];
-    p.velocity[el.particle_of_id(k)] = (x[k] - xn[k]) / h;
+    p.position[el.particle_of_id(k)] = b.x[k];
+    p.velocity[el.particle_of_id(k)] = (b.x[k] - b.xn[k]) / h;
   }
   std::vector<Vec3> acc(p.size(), Vec3::Zero()), push(p.size(), Vec3::Zero());
-  const SolidContext ctx{w, neighbors, h, h, 1, 2};  // not the first sub-step: no rebuild
+  const SolidContext ctx{w, b.neighbors, h, h, 1, 2};  // not the first sub-step: no rebuild
   el.add_solid_acceleration(ctx, acc);
   contact.add_solid_acceleration(ctx, push);
   double largest = 0.0, worst = 0.0, largest_push = 0.0;
   for (Index k = 0; k < el.ids(); ++k) {
     if (!el.moves(k)) {
-      EXPECT_EQ(g[k].norm(), 0.0);
+      EXPECT_EQ(b.gradient[k].norm(), 0.0);
       continue;
     }
     const double m = el.mass_of_id(w, k);
     const Index i = el.particle_of_id(k);
     const Vec3 force = m * (acc[i] + push[i]);
     largest_push = std::max(largest_push, m * push[i].norm());
-    const Vec3 expected = m / (h * h) * (x[k] - (xn[k] + h * vn[k])) - force;
+    const Vec3 expected = m / (h * h) * (b.x[k] - (b.xn[k] + h * b.vn[k])) - force;
     largest = std::max(largest, force.norm());
-    worst = std::max(worst, (g[k] - expected).norm());
+    worst = std::max(worst, (b.gradient[k] - expected).norm());
   }
   std::printf("largest explicit force %.3g N (contact %.3g N), worst gradient difference %.3g N\n",
               largest, largest_push, worst);
   EXPECT_GT(largest_push, 1e-3);  // the probe presses
-  // The same arithmetic in another order (contact) and float bond weights: 1e-9 relative.
-  EXPECT_LT(worst, 1e-9 * largest);
+  EXPECT_LT(worst, 1e-4 * largest);
+}
 
-  // Central differences of the objective along random directions: O(eps^2) truncation against
-  // the double-precision energy's rounding, ~1e-16 E / eps.
+// With every term (hourglass, damping, contact) the gradient is the derivative of the objective:
+// central differences along random directions, O(eps^2) truncation against the double-precision
+// energy's rounding, ~1e-16 E / eps.
+TEST(ImplicitSolid, GradientIsTheObjectivesDerivative) {
+  PressedBlock b = pressed_block({});
+  World& w = *b.scene.world;
+  Elasticity& el = effect_of<Elasticity>(b.scene);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
     std::vector<Vec3> dir(el.ids(), Vec3::Zero());
     for (Index k = 0; k < el.ids(); ++k) {
       if (el.moves(k)) dir[k] = Vec3(u(rng), u(rng), u(rng));
     }
     double slope = 0.0;
-    for (Index k = 0; k < el.ids(); ++k) slope += g[k].dot(dir[k]);
+    for (Index k = 0; k < el.ids(); ++k) slope += b.gradient[k].dot(dir[k]);
     const double eps = 1e-8;
-    std::vector<Vec3> xp = x, xm = x, scratch(el.ids());
+    std::vector<Vec3> xp = b.x, xm = b.x, scratch(el.ids());
     for (Index k = 0; k < el.ids(); ++k) {
       xp[k] += eps * dir[k];
       xm[k] -= eps * dir[k];
     }
     const double fd =
-        (solid->objective(w, xp, scratch) - solid->objective(w, xm, scratch)) / (2.0 * eps);
+        (b.solid->objective(w, xp, scratch) - b.solid->objective(w, xm, scratch)) / (2.0 * eps);
     std::printf("direction %d: gradient %.9g, central difference %.9g (E = %.4g J)\n", trial, slope,
-                fd, e0);
+                fd, b.objective);
     EXPECT_NEAR(fd, slope, 1e-5 * std::abs(slope));
   }
+}
+
+// The damping of energy() (pair-symmetric D_ij, from both ends' Laplacian coefficients) is the
+// explicit sub-steps' nu_d a_i sum_j w_ij (v_j - v_i) wherever a_j = a_i: at the particles whose
+// bonded neighbours all have a full neighbourhood, like their own. A 2D block at rest (no stress
+// in energy(); the explicit force's stress is the same at both velocities and cancels) with random
+// velocities: the same double arithmetic in another order, 1e-12 of the largest force.
+TEST(ImplicitSolid, DampingIsTheExplicitDampingInsideTheSolid) {
+  Scene s = load_scene_text(block_2d("hourglass: 0.0, damping: 2.0e-3"), "free",
+                            EffectRegistry::builtin(),
+                            {"bodies[0].max=[0.03, 0.02]", "domain.max=[0.08, 0.08]"});
+  World& w = *s.world;
+  Elasticity& el = effect_of<Elasticity>(s);
+  const NeighborSearch neighbors = neighbours_of(w);
+  el.begin_step(w, neighbors);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto& p = w.particles;
+  std::vector<Vec3> v(p.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == ParticleKind::Solid) v[i] = 0.05 * Vec3(u(rng), u(rng), 0.0);
+  }
+  const double h = 1e-3;
+  const auto explicit_acc = [&](const std::vector<Vec3>& velocity) {
+    p.velocity = velocity;
+    std::vector<Vec3> acc(p.size(), Vec3::Zero());
+    el.add_solid_acceleration(SolidContext{w, neighbors, h, h, 1, 2}, acc);
+    return acc;
+  };
+  const std::vector<Vec3> with = explicit_acc(v), without = explicit_acc(std::vector<Vec3>(p.size(), Vec3::Zero()));
+  std::vector<Vec3> g(el.ids());
+  const std::vector<Vec3> x = by_id(el, p.position), v_id = by_id(el, v);
+  el.energy(w, x, &v_id, h, g);
+  const auto& start = el.bond_start();
+  const auto& other = el.bond_other();
+  int full = 0;
+  for (Index k = 0; k < el.ids(); ++k) full = std::max(full, start[k + 1] - start[k]);
+  double largest = 0.0, worst_inside = 0.0, worst_surface = 0.0;
+  int inside = 0;
+  for (Index k = 0; k < el.ids(); ++k) {
+    const Index i = el.particle_of_id(k);
+    const double m = el.mass_of_id(w, k);
+    const Vec3 damping = m * (with[i] - without[i]);
+    largest = std::max(largest, damping.norm());
+    bool interior = start[k + 1] - start[k] == full;
+    for (int b = start[k]; b < start[k + 1] && interior; ++b) {
+      interior = start[other[b] + 1] - start[other[b]] == full;
+    }
+    const double difference = (damping + g[k]).norm();  // the force is minus the gradient
+    if (interior) {
+      worst_inside = std::max(worst_inside, difference);
+      ++inside;
+    } else {
+      worst_surface = std::max(worst_surface, difference);
+    }
+  }
+  std::printf("damping: largest force %.3g N, %d interior particles differ by %.3g N, the "
+              "surface ones by up to %.3g N\n",
+              largest, inside, worst_inside, worst_surface);
+  EXPECT_GT(inside, 50);
+  EXPECT_LT(worst_inside, 1e-12 * largest);
 }
 
 // Kinetic plus stored energy of the block (stored: elasticity.energy without damping).
