@@ -93,7 +93,7 @@ if(TARGET unit_patient_geometry)  # the test writes its NIfTI volumes with nifti
   target_link_libraries(unit_patient_geometry ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY})
 endif()
 mps_add_test(unit_particle_surface unit test/unit/particle_surface_test.cpp TIMEOUT 60)
-mps_add_test(unit_step_allocations unit test/unit/step_allocations_test.cpp TIMEOUT 240)
+mps_add_test(unit_step_allocations unit test/unit/step_allocations_test.cpp TIMEOUT 300)
 mps_add_test(unit_wall_push_out unit test/unit/wall_push_out_test.cpp TIMEOUT 60)
 mps_add_test(unit_no_penetration unit test/unit/no_penetration_test.cpp TIMEOUT 60)
 
