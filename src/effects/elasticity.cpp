@@ -320,7 +320,8 @@ void Elasticity::update_deformation(World& world, bool outputs) {
     const Mat3 s = mat.lame_lambda() * trace * Mat3::Identity() + 2.0 * mat.shear_modulus() * e;
     deformation_[k] = f;
     piola_[k] = f * s;  // P = F S
-    if (outputs && moves_[k]) write_output_fields_of(k, index_of_id_[k], *von_mises, *strain, *damage);
+    if (outputs && moves_[k])
+      write_output_fields_of(k, index_of_id_[k], *von_mises, *strain, *damage);
   }
 }
 

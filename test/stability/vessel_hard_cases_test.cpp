@@ -167,10 +167,11 @@ TEST_P(VesselHardCases, CrushBloodFilledRingSevenMillimetres) {
   // crushed walls), lets the Courant bound take fluid steps about twice the explicit run's, and the
   // blood's density error grows with the fluid step (measured at the scene's Courant number 0.2:
   // median 0.25 at 0.15 ms steps against the explicit run's 0.11 at 0.06 ms, peak 0.50 against
-  // 0.26); at Courant 0.1 its steps are the explicit run's again (0.09-0.11 ms in the crush) and
-  // so is its density error (median 0.17, peak 0.31).
+  // 0.26); at Courant 0.1 its steps come within 1.5 times the explicit run's (0.09-0.11 ms
+  // against 0.06-0.07 ms in the crush), and so does its density error (median 0.17, peak 0.31).
   std::vector<std::string> sets = {
-      "tools[1].trajectory=[{t: 0.1, position: [0.0, 0.0035]}, {t: 0.12, position: [0.0, 0.0035]}]"};
+      "tools[1].trajectory=[{t: 0.1, position: [0.0, 0.0035]}, "
+      "{t: 0.12, position: [0.0, 0.0035]}]"};
   if (GetParam() == "implicit") sets.push_back("time_step.courant=0.1");
   const Outcome o = run_with(sets, 0.12);
   expect_healthy(o, std::sqrt(2.0 * 20e3 / 1050.0));

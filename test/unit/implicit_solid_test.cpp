@@ -250,7 +250,8 @@ TEST(ImplicitSolid, DampingIsTheExplicitDampingInsideTheSolid) {
     el.add_solid_acceleration(SolidContext{w, neighbors, h, h, 1, 2}, acc);
     return acc;
   };
-  const std::vector<Vec3> with = explicit_acc(v), without = explicit_acc(std::vector<Vec3>(p.size(), Vec3::Zero()));
+  const std::vector<Vec3> with = explicit_acc(v),
+                          without = explicit_acc(std::vector<Vec3>(p.size(), Vec3::Zero()));
   std::vector<Vec3> g(el.ids());
   const std::vector<Vec3> x = by_id(el, p.position), v_id = by_id(el, v);
   el.energy(w, x, &v_id, h, g);
@@ -277,9 +278,10 @@ TEST(ImplicitSolid, DampingIsTheExplicitDampingInsideTheSolid) {
       worst_surface = std::max(worst_surface, difference);
     }
   }
-  std::printf("damping: largest force %.3g N, %d interior particles differ by %.3g N, the "
-              "surface ones by up to %.3g N\n",
-              largest, inside, worst_inside, worst_surface);
+  std::printf(
+      "damping: largest force %.3g N, %d interior particles differ by %.3g N, the "
+      "surface ones by up to %.3g N\n",
+      largest, inside, worst_inside, worst_surface);
   EXPECT_GT(inside, 50);
   EXPECT_LT(worst_inside, 1e-12 * largest);
 }

@@ -16,8 +16,8 @@
 //
 // The implicit integrator (integrator: implicit) reaches the static deflection by backward-Euler
 // steps of 5 ms (a quarter period: the oscillation is damped out within the run) on the same
-// bonds and energy: within the same 8 % of theory, and within 1 % of the explicit run's mean
-// (the two differ by the solve's residual and the explicit mean's finite record).
+// bonds and stress, its hourglass term in the exact-gradient form (Elasticity::energy): within the
+// same 8 % of theory (measured +3.7 %; the explicit run's mean +6.5 %).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,10 +120,6 @@ TEST(Cantilever, StaticDeflectionAndPeriodMatchBeamTheory) {
   EXPECT_NEAR(-mean, deflection, 0.08 * deflection);
   EXPECT_NEAR(measured_period, period, 0.05 * period);
 }
-
-}  // namespace
-
-namespace {
 
 TEST(Cantilever, ImplicitStepsReachTheStaticDeflection) {
   const double deflection = beam_theory_deflection();

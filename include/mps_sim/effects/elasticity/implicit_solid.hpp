@@ -10,12 +10,13 @@
 //   x^ = x_n + h v_n + h^2 a_ext,   v_{n+1} = (x - x_n) / h,
 //
 // with E_elastic the elasticity effect's St Venant-Kirchhoff and hourglass energies on the same
-// bonds and gradient weights as the explicit sub-steps, E_damping = (1/2h) sum_pairs
-// D_ij |dx_j - dx_i|^2 its bond damping (exactly quadratic, dx = x - x_n), E_contact the springs of
-// Eq. 43 (SolidPotential) and a_ext the accelerations of the other effects (gravity). The fluid's
-// pressure couples as with the explicit sub-steps: after the pressure step it kicks the solid's
-// velocity by h a_p and its position by h^2 a_p (the next step's x_n and v_n carry it); dx counts
-// from x_n less that kick, so that the damping does not resist the kick as if it were motion
+// bonds and gradient weights as the explicit sub-steps (Elasticity::energy, whose hourglass and
+// damping terms are the exact-gradient forms of the explicit forces), E_damping = (1/2h)
+// sum_pairs D_ij |dx_j - dx_i|^2 its bond damping (exactly quadratic, dx = x - x_n), E_contact the
+// springs of Eq. 43 (SolidPotential) and a_ext the accelerations of the other effects (gravity).
+// The fluid's pressure couples as with the explicit sub-steps: after the pressure step it kicks the
+// solid's velocity by h a_p and its position by h^2 a_p (the next step's x_n and v_n carry it); dx
+// counts from x_n less that kick, so that the damping does not resist the kick as if it were motion
 // (else a static wall would balance h D a_p besides the pressure: 18 times the pressure's force
 // on a lining particle at 5 ms, measured on the vessel's coefficients). Anchors are not unknowns:
 // they move with their velocity over the step, like walls. Measured on the 2D vessel section:
