@@ -35,7 +35,7 @@
 //                   of the wall's peak deflection, and of the hold means of the wall's deflection,
 //                   the jaw's force and the blood pressure at the centre, against the chapter-size
 //                   run (the scene as shipped, l0 = 1 mm); dials of their own (vessel3d_dials():
-//                   spacing, max_dt, tolerance); --quick: l0 = 1.45 mm only.
+//                   spacing, max_dt, tolerance, integrator); --quick: l0 = 1.45 mm only.
 //   viscoelastic_shear_wave
 //                   config/scenes/viscoelastic_shear_wave_2d.yaml, 2 s: the largest deviation of
 //                   the wave's amplitude from its exact ODE, relative to A0; dials of its own
@@ -636,9 +636,10 @@ Outcome vessel_deflection(const Setting& s, Context& ctx) {
 // over the run, and the wall's deflection, the jaw's force and the blood pressure at the centre,
 // each averaged over the hold t in [0.32, 0.40] s (from 20 ms after the stop), relative to the
 // chapter-size run (the scene as shipped: l0 = 1 mm, adaptive step up to 1 ms, cg + jacobi at
-// 1e-6). Dials of their own (vessel3d_dials(): spacing, max_dt and tolerance at l0 = 1.45 mm, the
-// coarsest spacing with the 2.9 mm wall two particles thick). --quick: l0 = 1.45 mm, the CI-sized
-// regression of the scene against the chapter-size run (about 3 minutes on one thread).
+// 1e-6). Dials of their own (vessel3d_dials(): spacing, max_dt, tolerance and the wall's
+// integrator at l0 = 1.45 mm, the coarsest spacing with the 2.9 mm wall two particles thick).
+// --quick: l0 = 1.45 mm, the CI-sized regression of the scene against the chapter-size run
+// (about 3 minutes on one thread).
 constexpr double kVessel3dDuration = 0.4, kVessel3dHoldStart = 0.32;
 
 Setting vessel3d_setting(double spacing, double max_dt, double tolerance) {
@@ -663,6 +664,14 @@ std::vector<Setting> vessel3d_dials() {
   }
   for (double tol : {1e-4, 1e-6, 1e-8}) {
     t.push_back(on_dial(vessel3d_setting(kCoarse, 1e-3, tol), "tolerance", fmt(tol) + " (jacobi)"));
+  }
+  // The elastic wall's integrator: the scene's explicit sub-steps, or one implicit step per fluid
+  // step (at the scene's max_dt and at twice it).
+  t.push_back(on_dial(vessel3d_setting(kCoarse, 1e-3, 1e-6), "integrator", "explicit"));
+  for (double dt : {1e-3, 2e-3}) {
+    Setting s = vessel3d_setting(kCoarse, dt, 1e-6);
+    s.extra.push_back("effects[1].integrator=implicit");
+    t.push_back(on_dial(s, "integrator", "implicit, max_dt " + fmt(dt)));
   }
   return t;
 }
