@@ -648,8 +648,7 @@ Setting vessel3d_setting(double spacing, double max_dt, double tolerance) {
   s.dt = max_dt;
   s.preconditioner = "jacobi";
   s.tolerance = tolerance;
-  s.extra = {"time_step.mode=adaptive", "time_step.max_dt=" + fmt(max_dt),
-             "time_step.courant=0.2"};
+  s.extra = {"time_step.mode=adaptive", "time_step.max_dt=" + fmt(max_dt), "time_step.courant=0.2"};
   return s;
 }
 
@@ -736,10 +735,10 @@ Outcome vessel3d(const Setting& setting, Context& ctx, Vessel3dMeasure which) {
       what = "hold centre pressure " + fmt(ref_value, "%.4g") + " Pa";
       break;
   }
-  o.reference = "chapter-size run l0=0.001, max_dt 1e-3 (" + what + "); relative error" +
-                (which == Vessel3dMeasure::PeakDeflection
-                     ? " of the largest over t in [0, 0.4] s"
-                     : " of the mean over the hold t in [0.32, 0.40] s");
+  o.reference =
+      "chapter-size run l0=0.001, max_dt 1e-3 (" + what + "); relative error" +
+      (which == Vessel3dMeasure::PeakDeflection ? " of the largest over t in [0, 0.4] s"
+                                                : " of the mean over the hold t in [0.32, 0.40] s");
   if (o.status == "ok") o.error = std::abs(value - ref_value) / std::abs(ref_value);
   return o;
 }

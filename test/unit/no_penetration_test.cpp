@@ -52,8 +52,8 @@ Index blood_at_right(const World& w) {
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
     if (w.particles.material[i] != blood) continue;
     const Vec3& x = w.particles.position[i];
-    if (best < 0 || x.x() - std::abs(x.y()) > w.particles.position[best].x() -
-                                                  std::abs(w.particles.position[best].y())) {
+    if (best < 0 || x.x() - std::abs(x.y()) >
+                        w.particles.position[best].x() - std::abs(w.particles.position[best].y())) {
       best = static_cast<Index>(i);
     }
   }

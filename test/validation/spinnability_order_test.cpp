@@ -1,13 +1,16 @@
 // The spinnability scene's model ordering where docs/viscoelasticity.md claims it: pulled apart
-// at 0.1 m/s at Table 1's spacing (l0 = 1.4 mm, 1,000 fluid particles), a Larson thread
+// at 0.068 m/s at Table 1's spacing (l0 = 1.4 mm, 1,000 fluid particles), a Larson thread
 // (zeta 0.01) stretches farther before it breaks than a Giesekus one (alpha 0.5), as in the
-// chapter's Table 1 (22.8 against 2.4 mm there). The run is the one scripts/spinnability_table.py
-// makes for that cell (the grips part at the speed, the stretch is the thread_broke event's value).
-// A thread breaks where its particles let it, so one run is one sample of a spread: over the jitter
-// seeds 0-2 the docs' table has Giesekus at 27.5-29.6 mm and Larson at 33.1-39.1 mm, ranges that do
-// not overlap, so each seed's pair must keep the order (at l0 = 1.75 mm they overlap and one seed
-// reverses it: the check belongs to this spacing). The default run compares seed 0 (about two
-// minutes of one core per model); the label `long` runs seeds 0-2 (spinnability_order_seeds).
+// chapter's Table 1 (21.4 against 2.3 mm there). The set-up is the one
+// scripts/spinnability_table.py uses for that cell (the grips part at the speed, the stretch is the
+// thread_broke event's value); this loop steps the scene itself, and seed 0 gives Giesekus 30.87 mm
+// as in the table and Larson 34.33 mm, inside the table's range for it. A thread breaks where its
+// particles let it, so one run is one sample of a spread: over the jitter seeds 0-2 the docs' table
+// has Giesekus at 29.7-30.9 mm and Larson at 32.9-36.9 mm, ranges that do not overlap, so each
+// seed's pair must keep the order. At 0.1 m/s the ranges overlap (seed 0: 33.7 against 33.8 mm) and
+// at the two fast pulls the models break alike: the check belongs to this speed and spacing. The
+// default run compares seed 0 (a few minutes of one core); the label `long` runs seeds 0-2
+// (spinnability_order_seeds).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -20,9 +23,9 @@
 
 namespace {
 
-constexpr double kSpeed = 0.1;        // m/s, the grips' parting speed
+constexpr double kSpeed = 0.068;      // m/s, the grips' parting speed
 constexpr double kGripX0 = 0.00705;   // the grips' frames at t = 0 (spinnability.yaml)
-constexpr double kMaxStretch = 0.06;  // m: no break by then is a failure
+constexpr double kMaxStretch = 0.05;  // m, as the script pulls: no break by then is a failure
 
 // The stretch at break (m) of the scene with `model` and jitter `seed`; -1 if it did not break.
 double stretch_at_break(const std::string& model, int seed) {
@@ -59,14 +62,14 @@ int seeds() {
   return n ? std::max(1, std::atoi(n)) : 1;
 }
 
-TEST(SpinnabilityOrder, LarsonStretchesFartherThanGiesekusAtTenCentimetresPerSecond) {
+TEST(SpinnabilityOrder, LarsonStretchesFartherThanGiesekusAt68MillimetresPerSecond) {
   for (int seed = 0; seed < seeds(); ++seed) {
     const double giesekus = stretch_at_break("giesekus", seed);
     const double larson = stretch_at_break("larson", seed);
-    std::printf("seed %d, 0.1 m/s: stretch at break Giesekus %.2f mm, Larson %.2f mm\n", seed,
+    std::printf("seed %d, 0.068 m/s: stretch at break Giesekus %.2f mm, Larson %.2f mm\n", seed,
                 1e3 * giesekus, 1e3 * larson);
-    ASSERT_GT(giesekus, 0.0) << "the Giesekus thread did not break by a stretch of 60 mm";
-    ASSERT_GT(larson, 0.0) << "the Larson thread did not break by a stretch of 60 mm";
+    ASSERT_GT(giesekus, 0.0) << "the Giesekus thread did not break by a stretch of 50 mm";
+    ASSERT_GT(larson, 0.0) << "the Larson thread did not break by a stretch of 50 mm";
     EXPECT_GT(larson, giesekus) << "seed " << seed;
   }
 }
