@@ -131,6 +131,8 @@ if(TARGET validation_vessel_lumen)
   set_tests_properties(limits_vessel_tube_squeeze PROPERTIES LABELS "limits" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
+mps_add_test(limits_dam_break_3d_corner limits test/stability/dam_break_3d_corner_test.cpp
+  TIMEOUT 1800)
 
 # ---- long (label "long"): validation runs of many minutes, out of the default run (`ctest -L long`)
 if(TARGET validation_spinnability_order)
