@@ -71,6 +71,7 @@ mps_layer(mps_mps
   src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
   src/mps/surface_mesh.cpp
+  src/mps/wall_surface.cpp
   PUBLIC mps_core)
 mps_layer(mps_pressure
   src/pressure/amg_cg_solver.cpp

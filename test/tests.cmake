@@ -131,8 +131,6 @@ if(TARGET validation_vessel_lumen)
   set_tests_properties(limits_vessel_tube_squeeze PROPERTIES LABELS "limits" TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
-mps_add_test(limits_dam_break_3d_corner limits test/stability/dam_break_3d_corner_test.cpp
-  TIMEOUT 1800)
 
 # ---- long (label "long"): validation runs of many minutes, out of the default run (`ctest -L long`)
 if(TARGET validation_spinnability_order)
@@ -154,6 +152,8 @@ mps_add_test(stability_cut_at_peak_pressure stability test/stability/cut_at_peak
 mps_add_test(stability_pulsatile_long_run stability test/stability/pulsatile_long_run_test.cpp
   TIMEOUT 900)
 mps_add_test(stability_aorta stability test/stability/aorta_test.cpp TIMEOUT 600)
+mps_add_test(stability_dam_break_3d_corner stability test/stability/dam_break_3d_corner_test.cpp
+  TIMEOUT 900)
 foreach(t stability_vessel_hard_cases stability_vessel_rupture stability_cut_at_peak_pressure
     stability_pulsatile_long_run stability_viscoelastic_channel)
   if(TARGET ${t})

@@ -18,6 +18,9 @@ bodies:
 effects:
   - {type: gravity, g: [0.0, 0.0, -9.81]}
   - {type: viscosity}
+  # The tank's surface holds the water: in 3D a wall layer's holes are wider than the collision
+  # distance, and at l0 = 12.5 mm the leading floor particles slipped through the far corner.
+  - {type: no_penetration, material: water, wall: tank}
 probes:
   - {type: max_coordinate, name: front_x, material: water, axis: x}
   - {type: max_coordinate, name: height_z, material: water, axis: z}

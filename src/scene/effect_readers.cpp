@@ -408,9 +408,15 @@ const KeyTable<NoPenetration::Settings>& no_penetration_keys() {
   using S = NoPenetration::Settings;
   static const KeyTable<S> keys = [] {
     KeyTable<S> k("no_penetration",
-                  "Holds the blood inside the intact vessel lining: blood found outside it is put "
-                  "back gap inside and loses its outward velocity (a position correction).");
-    declare_lining_keys(k);
+                  "Holds a fluid inside a wall, the intact lining of a vessel or a fixed wall's "
+                  "surface: fluid found beyond it is put back gap inside and loses its outward "
+                  "velocity (a position correction).");
+    k.other("material", "name", "required", "", "the fluid held in (the blood)");
+    k.other("wall", "name", "required", "",
+            "the vessel wall (an elastic_solid) or a fixed_wall whose surface holds the fluid");
+    k.other("closed_by", "list of names", "none", "",
+            "with an elastic wall: fixed_wall materials that close the lumen (a tube's end "
+            "clamps)");
     k.number("gap", &S::gap, "l0", Range::half_open(0.0, 1.0),
              "how far inside the lining the blood is put back");
     return k;
@@ -421,7 +427,17 @@ const KeyTable<NoPenetration::Settings>& no_penetration_keys() {
 std::unique_ptr<Effect> read_no_penetration(const ParamReader& params, World& world) {
   NoPenetration::Settings s;
   read_effect_keys(no_penetration_keys(), params, world, s);
-  read_lining_materials(params, world, s);
+  const Index wall = world.material_index(params.text("wall"));
+  if (wall >= 0 && world.materials[wall].behaviour == Behaviour::FixedWall) {
+    s.blood = fluid_named_by(params, world, "material");
+    s.wall = wall;
+    if (!params.names("closed_by").empty()) {
+      params.fail("closed_by", "closes an elastic wall's lumen; the wall '" + params.text("wall") +
+                                   "' is a fixed_wall");
+    }
+  } else {
+    read_lining_materials(params, world, s);
+  }
   return std::make_unique<NoPenetration>(world, s);
 }
 

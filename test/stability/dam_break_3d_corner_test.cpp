@@ -1,8 +1,8 @@
 // Hard case: the 3D dam break (config/scenes/dam_break_3d.yaml: a 0.25 x 0.15 x 0.5 m column in a
-// 1.0 x 0.15 m tank with 0.6 m walls, open at the top) at l0 = 12.5 mm (9,600 fluid particles),
-// the scene's fixed 1 ms step, for the scene's whole second: the front's impact on the far wall
-// (t ~ 0.35 s), where the leading floor particles run into the bottom corner, the run-up and
-// the plunge back. No fluid particle may pass a wall or a corner:
+// 1.0 x 0.15 m tank with 0.6 m walls, open at the top) at the scene's l0 = 25 mm and at 12.5 mm
+// (9,600 fluid particles), the scene's fixed 1 ms step, for the scene's whole second: the front's
+// impact on the far wall (t ~ 0.35 s), where the leading floor particles run into the bottom
+// corner, the run-up and the plunge back. No fluid particle may pass a wall or a corner:
 //  - below the wall top every fluid particle stays within the first wall layers' centres,
 //    x in [-l0/2, 1 + l0/2], y in [-l0/2, 0.15 + l0/2], z >= -l0/2 (a particle is a cell of
 //    width l0 centred l0/2 inside the wall's face; a particle beyond that has crossed the face);
@@ -11,9 +11,10 @@
 //  - no particle lost silently: the count plus those counted leaving is the initial count;
 //  - no NaN, and speed below 3 sqrt(2 g H) = 9.4 m/s (H = 0.5 m; the scene's own max_speed 10
 //    m/s would roll such a step back).
-// It fails today, so it is out of the default run (label `limits`, ctest -L limits): at
-// t = 0.338 s a leading floor particle (z = 1.6 mm) has passed the far wall's bottom corner to
-// x = 1.0072 m, beyond the first wall layer's centres at 1.00625 m. Under two minutes on two cores.
+// In 3D the holes of a wall layer are wider than the collision distance: without the scene's
+// no_penetration on the tank, at l0 = 12.5 mm a leading floor particle (z = 1.6 mm) passed the far
+// wall's bottom corner to x = 1.0072 m at t = 0.338 s. Today both spacings complete with none
+// through and no rollback. About two minutes on two cores, most of it at 12.5 mm.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +31,6 @@
 namespace mps {
 namespace {
 
-constexpr double kSpacing = 0.0125;
 constexpr double kTankLength = 1.0, kTankDepth = 0.15, kWallTop = 0.6;  // m (the scene file)
 constexpr double kSpeedBound = 9.4;                                     // m/s, 3 sqrt(2 g 0.5 m)
 
@@ -38,7 +38,7 @@ constexpr double kSpeedBound = 9.4;                                     // m/s, 
 // Particles above an end wall's top are remembered in `spilled` and exempt from then on.
 std::string violation(const World& w, std::set<std::int64_t>& spilled) {
   const auto& p = w.particles;
-  const double h = 0.5 * kSpacing;
+  const double h = 0.5 * w.spacing;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::Fluid) continue;
     const Vec3& x = p.position[i];
@@ -64,9 +64,12 @@ std::string violation(const World& w, std::set<std::int64_t>& spilled) {
   return "";
 }
 
-TEST(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
+class DamBreak3D : public ::testing::TestWithParam<double> {};
+
+TEST_P(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
+  const double spacing = GetParam();
   Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_3d.yaml",
-                           EffectRegistry::builtin(), {"spacing=" + std::to_string(kSpacing)});
+                           EffectRegistry::builtin(), {"spacing=" + std::to_string(spacing)});
   const World& w = *scene.world;
   const std::size_t n0 = w.particles.size();
   std::set<std::int64_t> spilled;
@@ -80,15 +83,22 @@ TEST(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
     return bad.empty();
   });
   std::printf(
-      "3D dam break, l0 = 12.5 mm: t = %.3f s, %lld steps, %d rollbacks, %zu left the "
+      "3D dam break, l0 = %.1f mm: t = %.3f s, %lld steps, %d rollbacks, %zu left the "
       "domain, %zu spilled over the walls\n",
-      w.time, static_cast<long long>(s.steps), s.rollbacks, s.particles_left, spilled.size());
+      1e3 * spacing, w.time, static_cast<long long>(s.steps), s.rollbacks, s.particles_left,
+      spilled.size());
   EXPECT_TRUE(bad.empty()) << bad;
   EXPECT_TRUE(s.failure.empty()) << s.failure;
   EXPECT_TRUE(s.completed) << "stopped at t = " << w.time;
   EXPECT_EQ(w.particles.size() + s.particles_left, n0) << "particles unaccounted for";
   EXPECT_LE(s.particles_left, spilled.size()) << "particles left without going over a wall";
 }
+
+INSTANTIATE_TEST_SUITE_P(Spacings, DamBreak3D, ::testing::Values(0.025, 0.0125),
+                         [](const ::testing::TestParamInfo<double>& info) {
+                           return info.param > 0.02 ? std::string("l0_25mm")
+                                                    : std::string("l0_12_5mm");
+                         });
 
 }  // namespace
 }  // namespace mps

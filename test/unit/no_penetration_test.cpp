@@ -6,6 +6,13 @@
 //    lining particle nearest to it, which for the ring is the radial direction), and has no
 //    outward velocity left;
 //  - where the lining is cut (its bonds broken) the same particle is left where the flow takes it.
+// And against a fixed wall's surface, on a small 3D tank of water (l0 = 10 mm) at rest:
+//  - the surface normals point into the wall: straight down on the floor's first layer, along the
+//    diagonal at the edge where the floor meets an end wall (both by the lattice's symmetry);
+//  - at rest nothing is moved;
+//  - a water particle put into a hole of the end wall's first layer (between four wall particles,
+//    where the collision distance 0.5 l0 does not reach it) on its way out at 1 m/s is back behind
+//    the wall's face after one step, with no outward velocity.
 #include "mps_sim/effects/no_penetration.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +22,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mps_sim/mps/wall_surface.hpp"
 #include "mps_sim/scene/effect_registry.hpp"
 #include "mps_sim/scene/scene.hpp"
 
@@ -108,6 +116,75 @@ TEST(NoPenetration, LetsBloodThroughACut) {
   s.stepper->step();
   EXPECT_EQ(effect_of(s).corrections(), before) << "the cut lining held the blood in";
   EXPECT_GT(w.particles.position[b].x(), lining);
+}
+
+// Water 0.1 x 0.1 x 0.05 m in a 0.1 m tank (open at the top), l0 = 10 mm, held by no_penetration.
+Scene tank() {
+  const std::string yaml = R"(
+name: tank_3d
+dimension: 3
+spacing: 0.01
+duration: 0.01
+time_step: {mode: fixed, dt: 0.001}
+materials:
+  water: {behaviour: fluid, density: 1000.0, viscosity: 1.0e-6}
+  tank: {behaviour: fixed_wall}
+bodies:
+  - {name: water, material: water, shape: box, min: [0.0, 0.0, 0.0], max: [0.1, 0.1, 0.05]}
+  - {name: tank, material: tank, shape: box, min: [0.0, 0.0, 0.0], max: [0.1, 0.1, 0.1],
+     fill: hollow, open: [+z]}
+effects:
+  - {type: gravity, g: [0.0, 0.0, -9.81]}
+  - {type: no_penetration, material: water, wall: tank}
+)";
+  return load_scene_text(yaml, "tank_3d.yaml", EffectRegistry::builtin());
+}
+
+// The particle nearest to x.
+Index nearest_to(const World& w, const Vec3& x) {
+  Index best = 0;
+  for (std::size_t i = 0; i < w.particles.size(); ++i) {
+    if ((w.particles.position[i] - x).squaredNorm() <
+        (w.particles.position[best] - x).squaredNorm()) {
+      best = static_cast<Index>(i);
+    }
+  }
+  return best;
+}
+
+TEST(NoPenetration, FixedWallSurfaceNormalsPointIntoTheWall) {
+  Scene s = tank();
+  const World& w = *s.world;
+  const auto& normal = w.particles.vector_field(kWallSurfaceNormal);
+  const Index floor = nearest_to(w, Vec3(0.045, 0.045, -0.005));
+  EXPECT_LT((normal[floor] - Vec3(0.0, 0.0, -1.0)).norm(), 1e-9) << normal[floor].transpose();
+  const Index edge = nearest_to(w, Vec3(0.105, 0.045, -0.005));
+  EXPECT_LT((normal[edge] - Vec3(1.0, 0.0, -1.0).normalized()).norm(), 1e-9)
+      << normal[edge].transpose();
+  const Index second_layer = nearest_to(w, Vec3(0.045, 0.045, -0.015));
+  EXPECT_EQ(normal[second_layer], Vec3::Zero());
+}
+
+TEST(NoPenetration, FixedWallMovesNothingAtRest) {
+  Scene s = tank();
+  for (int k = 0; k < 5; ++k) s.stepper->step();
+  EXPECT_EQ(effect_of(s).corrections(), 0u);
+}
+
+TEST(NoPenetration, WaterInAHoleOfTheWallGoesBackInside) {
+  Scene s = tank();
+  World& w = *s.world;
+  s.stepper->step();
+  // The end wall's first layer is at x = 0.105 m, its particles at y, z = 0.005 + k l0: (0.1, 0.03)
+  // is the centre of a hole, 0.71 l0 from the four around it.
+  const Index b = nearest_to(w, Vec3(0.095, 0.025, 0.025));
+  ASSERT_EQ(w.particles.kind[b], ParticleKind::Fluid);
+  w.particles.position[b] = Vec3(0.106, 0.03, 0.03);
+  w.particles.velocity[b] = Vec3(1.0, 0.0, 0.0);
+  s.stepper->step();
+  ASSERT_GE(effect_of(s).corrections(), 1u);
+  EXPECT_LE(w.particles.position[b].x(), 0.1 + 1e-9) << "not behind the wall's face";
+  EXPECT_LE(w.particles.velocity[b].x(), 1e-9);
 }
 
 }  // namespace

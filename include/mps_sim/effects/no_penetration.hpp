@@ -1,5 +1,6 @@
 #pragma once
-// No penetration of the vessel's lining by the blood: a position correction after each step.
+// No penetration of a wall by a fluid: a position correction after each step, against the intact
+// lining of an elastic vessel or against the surface of a fixed wall.
 // A wall only two particles thick, stretched by a tool, opens gaps of about l0 between its
 // particles, and the pressure equation and the particle collision (which act on approaching
 // pairs only, over one step) do not keep every blood particle from slipping through one: at
@@ -14,9 +15,16 @@
 // (u_b - u_s).n > 0. This is the boundary condition u.n = u_wall.n on the lining, imposed on
 // positions, like the wall push-out of fixed walls (collision.wall_push_out).
 //
-// Scene keys: material (the blood, a fluid), wall (an elastic_solid), closed_by (fixed_wall
-// materials that close the lumen, optional), gap (in l0, default 0.5: a particle radius).
+// A fixed wall (`wall` a fixed_wall material) gives the same plane at its surface particles, with
+// the normal into the wall found once from its own particles (wall_surface.hpp): a 3D wall's
+// first layer has holes wider than a fluid particle's collision distance, and a fast particle
+// driven into a corner slips through one (measured on the 3D dam break at l0 = 12.5 mm).
+//
+// Scene keys: material (the blood or any fluid), wall (an elastic_solid or a fixed_wall),
+// closed_by (with an elastic wall: fixed_wall materials that close the lumen, optional), gap (in
+// l0, default 0.5: a particle radius).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +36,9 @@ namespace mps {
 class NoPenetration : public Effect {
  public:
   struct Settings {
-    Index blood = -1;              // material index of the blood
-    Index wall = -1;               // material index of the vessel wall
-    std::vector<Index> closed_by;  // fixed walls that close the lumen
+    Index blood = -1;              // material index of the blood (the fluid held in)
+    Index wall = -1;               // material index of the vessel wall, or of a fixed wall
+    std::vector<Index> closed_by;  // fixed walls that close an elastic wall's lumen
     double gap = 0.5;              // in units of l0
   };
   NoPenetration(World& world, Settings settings);
@@ -41,8 +49,8 @@ class NoPenetration : public Effect {
 
  private:
   Settings settings_;
-  VesselLining lining_;
-  std::vector<Vec3> area_, shift_;  // per particle, this step
+  std::optional<VesselLining> lining_;  // an elastic wall; a fixed wall has its surface normals
+  std::vector<Vec3> area_, shift_;      // per particle, this step
   std::size_t corrections_ = 0;
 };
 
