@@ -28,7 +28,7 @@ const KeyTable<TimeStepSettings>& time_step_keys() {
         .when([](const S& s) { return s.adaptive; }, "mode: adaptive")
         .default_is("dt");
     k.number("courant", &S::courant, "", Range::positive_at_most(2.0),
-             "adaptive: max|u| dt / l0 at most this");
+             "adaptive: max|u| dt / l0 at most this, over fluid, solid and tool particles");
     k.number("min_dt", &S::min_dt, "s", Range::positive(),
              "a step that must shrink below this fails the run");
     return k;

@@ -29,7 +29,8 @@ struct NeighborSettings {
 };
 
 // The step the rule allows now: the fixed dt, or the adaptive one (the Courant number on the
-// fastest fluid or solid particle, and every effect's own limit, at most dt), with its reason.
+// fastest fluid, solid or tool particle, and every effect's own limit, at most dt), with its
+// reason.
 TimeStepLimit time_step_limit(const World& world, const Pipeline& pipeline,
                               const TimeStepSettings& settings);
 
