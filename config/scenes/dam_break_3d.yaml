@@ -3,7 +3,9 @@ name: dam_break_3d
 dimension: 3
 spacing: 0.025
 duration: 1.0
-time_step: {mode: fixed, dt: 0.001}
+# The step at the flow's own limit (Courant 0.2 on the fastest particle): at l0 = 25 mm it averages
+# 1.6 ms, and the front over the first 0.3 s moves 0.6 cm RMS from the fixed 1 ms step's.
+time_step: {mode: adaptive, max_dt: 0.005, courant: 0.2}
 pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-8}
 collision: {enabled: true, distance: 0.5, restitution: 0.2}
 # A step with any particle faster than 3x the free-fall speed sqrt(2 g H) is rolled back.

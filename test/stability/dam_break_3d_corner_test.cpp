@@ -1,8 +1,8 @@
 // Hard case: the 3D dam break (config/scenes/dam_break_3d.yaml: a 0.25 x 0.15 x 0.5 m column in a
 // 1.0 x 0.15 m tank with 0.6 m walls, open at the top) at the scene's l0 = 25 mm and at 12.5 mm
-// (9,600 fluid particles), the scene's fixed 1 ms step, for the scene's whole second: the front's
-// impact on the far wall (t ~ 0.35 s), where the leading floor particles run into the bottom
-// corner, the run-up and the plunge back. No fluid particle may pass a wall or a corner:
+// (9,600 fluid particles), the scene's adaptive step (Courant 0.2), for the scene's whole second:
+// the front's impact on the far wall (t ~ 0.35 s), where the leading floor particles run into the
+// bottom corner, the run-up and the plunge back. No fluid particle may pass a wall or a corner:
 //  - below the wall top every fluid particle stays within the first wall layers' centres,
 //    x in [-l0/2, 1 + l0/2], y in [-l0/2, 0.15 + l0/2], z >= -l0/2 (a particle is a cell of
 //    width l0 centred l0/2 inside the wall's face; a particle beyond that has crossed the face);
