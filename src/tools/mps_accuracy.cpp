@@ -82,6 +82,8 @@
 //   variant    the method's optional variants, one at a time: the mixed source (divergence +
 //              0.01 density, Tanaka & Masunaga 2010), the occupancy surface detector, Fickian
 //              particle shifting (Lind et al. 2012, coefficient 0.1)
+//   adaptive   (dam break only) the adaptive step at Courant 0.1, 0.2, 0.4 with max_dt 5 ms; the
+//              CSV's dt is the mean step the run took
 // There are no float rows: the engine computes in double only (single-precision elastic F and P
 // were tried, gained nothing measurable and broke Newton's third law in unit_contact).
 // --quick runs a subset (marked in the table) in about a minute, for CI; the reference run is
@@ -140,6 +142,11 @@ struct Setting {
   std::vector<std::string> extra;  // scene-specific overrides of a problem's own dials
   bool quick = false;              // part of the --quick subset
 
+  // Whether the step is adaptive (an extra override sets time_step.mode=adaptive; dt is then
+  // the largest step).
+  bool adaptive() const {
+    return std::find(extra.begin(), extra.end(), "time_step.mode=adaptive") != extra.end();
+  }
   std::string solver_label() const {
     return solver == "cholmod" ? "cholmod" : "cg+" + preconditioner;
   }
@@ -498,7 +505,23 @@ Outcome dam_break_2d(const Setting& setting, Context& ctx) {
     ++n;
   }
   if (n > 0 && o.status == "ok") o.error = std::sqrt(sum / n);
+  if (setting.adaptive() && s.summary.steps > 0) {
+    o.dt = (s.summary.sim_time - s.t_start) / double(s.summary.steps);
+  }
   return o;
+}
+
+// The dam break's dials: those of dial_settings(), and the adaptive step at Courant 0.1, 0.2
+// and 0.4 (max|u| dt / l0 over the fluid) with max_dt 5 ms: the step at the flow's own limit.
+std::vector<Setting> dam_break_dials() {
+  std::vector<Setting> t = dial_settings();
+  for (double c : {0.1, 0.2, 0.4}) {
+    Setting s = on_dial(baseline(), "adaptive", "courant " + fmt(c) + ", max_dt 5 ms");
+    s.dt = 5e-3;
+    s.extra = {"time_step.mode=adaptive", "time_step.courant=" + fmt(c)};
+    t.push_back(s);
+  }
+  return t;
 }
 
 // (c) The vessel's cross-section (vessel_section_2d.yaml: a blood-filled elastic ring squeezed
@@ -658,16 +681,18 @@ std::vector<Setting> vessel3d_dials() {
   for (double l0 : {0.002, kCoarse, 0.0012}) {
     t.push_back(on_dial(vessel3d_setting(l0, 1e-3, 1e-6), "spacing", fmt(l0), l0 == kCoarse));
   }
-  for (double dt : {2e-3, 1e-3, 5e-4}) {
+  // Up to 8 ms: the jaw's 20 mm/s would allow 0.2 l0 / u = 14.5 ms, so from 4 ms on the flow's
+  // Courant bound and the effects' limits set the step rather than max_dt.
+  for (double dt : {8e-3, 4e-3, 2e-3, 1e-3, 5e-4}) {
     t.push_back(on_dial(vessel3d_setting(kCoarse, dt, 1e-6), "dt", "max_dt " + fmt(dt)));
   }
   for (double tol : {1e-4, 1e-6, 1e-8}) {
     t.push_back(on_dial(vessel3d_setting(kCoarse, 1e-3, tol), "tolerance", fmt(tol) + " (jacobi)"));
   }
   // The elastic wall's integrator: the scene's explicit sub-steps, or one implicit step per fluid
-  // step (at the scene's max_dt and at twice it).
+  // step (at the scene's max_dt, twice and four times it).
   t.push_back(on_dial(vessel3d_setting(kCoarse, 1e-3, 1e-6), "integrator", "explicit"));
-  for (double dt : {1e-3, 2e-3}) {
+  for (double dt : {1e-3, 2e-3, 4e-3}) {
     Setting s = vessel3d_setting(kCoarse, dt, 1e-6);
     s.extra.push_back("effects[1].integrator=implicit");
     t.push_back(on_dial(s, "integrator", "implicit, max_dt " + fmt(dt)));
@@ -1164,7 +1189,7 @@ std::vector<Problem> problems() {
   const double jaw3d = 0.02;  // m/s, the 3D vessel's jaw
   return {
       {"hydrostatic_2d", u, &hydrostatic_2d, &dial_settings},
-      {"dam_break_2d", u, &dam_break_2d, &dial_settings},
+      {"dam_break_2d", u, &dam_break_2d, &dam_break_dials},
       {"vessel_force", jaw, &vessel_force, &vessel_dials},
       {"vessel_deflection", jaw, &vessel_deflection, &vessel_dials},
       {"vessel3d_peak_deflection", jaw3d, &vessel3d_peak_deflection, &vessel3d_dials},
