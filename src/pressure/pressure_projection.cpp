@@ -177,11 +177,12 @@ void PressureProjection::correct(double dt) {
   const bool capillary = p.has_field(kCapillaryPressure) && dynamic_pressure_.size() == p.size();
   const std::vector<double>& pressure = capillary ? dynamic_pressure_ : p.pressure;
 
+  // min_j p_j is the reference of the fluid particles' gradient only (walls keep p_i).
   min_pressure_.resize(n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     double pmin = pressure[i];
-    if (settings_.minimum_pressure_gradient) {
+    if (settings_.minimum_pressure_gradient && moves_freely(p.kind[i])) {
       for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
         const Index j = *jp;
         if (!not_dummy(j)) continue;
