@@ -57,7 +57,7 @@ void assign_growing(std::vector<T>& v, std::size_t n, T value) {
 }
 }  // namespace
 
-void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
+void NeighborSearch::bin(const std::vector<Vec3>& position, const Domain& domain, double radius) {
   if (radius <= 0.0) throw std::invalid_argument("NeighborSearch: radius must be positive");
   domain_ = &domain;
   radius_ = radius;
@@ -106,6 +106,11 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
     std::copy(cell_start_.begin(), cell_start_.end() - 1, fill.begin());
     for (Index i = 0; i < n; ++i) cell_order_[fill[particle_cell_[i]]++] = i;
   }
+}
+
+void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
+  bin(position, domain, radius);
+  const auto n = static_cast<Index>(position.size());
 
   // One pass: each thread searches a contiguous range of particles into its own buffer, then the
   // buffers are concatenated in particle order (no second search for counting).

@@ -238,11 +238,11 @@ bool Stepper::advance(double dt, StepReport& report) {
 
 void Stepper::build_neighbors(bool reorder) {
   const double radius = (world_.radii.largest() + settings_.neighbors.skin) * world_.spacing;
-  neighbors_.build(world_.particles.position, world_.domain, radius);
   if (reorder) {
+    neighbors_.bin(world_.particles.position, world_.domain, radius);
     world_.particles.permute(neighbors_.cell_order());
-    neighbors_.build(world_.particles.position, world_.domain, radius);
   }
+  neighbors_.build(world_.particles.position, world_.domain, radius);
   built_at_ = world_.particles.position;
   built_layout_ = world_.particles.layout();
   ++neighbor_builds_;

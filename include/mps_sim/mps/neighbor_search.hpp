@@ -15,7 +15,11 @@ class NeighborSearch {
   // Builds lists of all j != i with |r_ij| < radius. OpenMP over particles.
   void build(const std::vector<Vec3>& position, const Domain& domain, double radius);
 
-  // A permutation that sorts particles by cell (for memory locality); valid after build().
+  // Sorts the particles into build()'s cells without searching: cell_order() is then valid, the
+  // lists are not (until the next build()).
+  void bin(const std::vector<Vec3>& position, const Domain& domain, double radius);
+
+  // A permutation that sorts particles by cell (for memory locality); valid after bin() or build().
   const std::vector<Index>& cell_order() const { return cell_order_; }
 
   std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
