@@ -68,6 +68,7 @@ mps_layer(mps_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 mps_layer(mps_mps
   src/mps/neighbor_search.cpp
+  src/mps/pair_distances.cpp
   src/mps/particle_shifting.cpp
   src/mps/reference_density.cpp
   src/mps/surface_mesh.cpp

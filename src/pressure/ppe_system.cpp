@@ -8,8 +8,9 @@
 namespace mps {
 
 void assemble_ppe(const World& world, const NeighborSearch& neighbors,
-                  const PressureSettings& settings, double dt, PpeSystem& system,
-                  const std::vector<double>* density, const PrescribedSurfacePressure* prescribed) {
+                  const PairDistances& distances, const PressureSettings& settings, double dt,
+                  PpeSystem& system, const std::vector<double>* density,
+                  const PrescribedSurfacePressure* prescribed) {
   const auto& p = world.particles;
   const auto n = static_cast<Index>(p.size());
   const double re = world.re_laplacian();
@@ -48,9 +49,10 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
   const PrescribedSurfacePressure& surface_pressure = prescribed != nullptr ? *prescribed : none;
   const std::vector<double>* capillary =
       p.has_field(kCapillaryPressure) ? &p.scalar_field(kCapillaryPressure) : nullptr;
-  auto in_system_neighbor = [&](Index i, Index j, double& w) {
+  // j's weight from i, if j is in the pressure equation and within the Laplacian radius; r: |r_ij|.
+  auto in_system_neighbor = [&](Index j, double r, double& w) {
     if (!in_pressure_equation(p.kind[j])) return false;
-    w = weight(world.domain.displacement(p.position[i], p.position[j]).norm(), re);
+    w = weight(r, re);
     return w > 0.0;
   };
   system.column_start.resize(m + 1);
@@ -60,8 +62,9 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     const Index i = part[k];
     int c = 1;
     double w = 0.0;
-    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
-      if (row[*jp] >= 0 && in_system_neighbor(i, *jp, w)) ++c;
+    const double* r = distances.begin(i);
+    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp, ++r) {
+      if (row[*jp] >= 0 && in_system_neighbor(*jp, *r, w)) ++c;
     }
     system.column_start[k + 1] = c;
   }
@@ -83,9 +86,10 @@ void assemble_ppe(const World& world, const NeighborSearch& neighbors,
     const int diag_pos = pos++;
     double w = 0.0;
     double surface_term = 0.0;
-    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp) {
+    const double* r = distances.begin(i);
+    for (const Index* jp = neighbors.begin(i); jp != neighbors.end(i); ++jp, ++r) {
       const Index j = *jp;
-      if (!in_system_neighbor(i, j, w)) continue;
+      if (!in_system_neighbor(j, *r, w)) continue;
       const double rho_ij = 0.5 * (rho_i + rho(j));
       const double c = a * w / rho_ij;
       diag += c;

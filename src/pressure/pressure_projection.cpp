@@ -37,9 +37,16 @@ void PressureProjection::solve(double dt, PressureReport& report) {
   const auto n = static_cast<Index>(p.size());
   auto t0 = Clock::now();
   const double re = world_.re_number_density();
-  const MpsOperators ops(world_, neighbors_);
+  distances_.compute(p.position, world_.domain, neighbors_);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) p.number_density[i] = ops.number_density(i, re);
+  for (Index i = 0; i < n; ++i) {
+    double n_i = 0.0;  // Eq. 18
+    const double* r = distances_.begin(i);
+    for (const Index* j = neighbors_.begin(i); j != neighbors_.end(i); ++j, ++r) {
+      n_i += weight(*r, re);
+    }
+    p.number_density[i] = n_i;
+  }
   surface_->detect(world_, neighbors_);
 
   const double n0 = world_.reference.n0_number_density;
@@ -54,8 +61,8 @@ void PressureProjection::solve(double dt, PressureReport& report) {
 
   if (multiphase_) smooth_density();
   const PrescribedSurfacePressure surface_pressure(p, surface_pressure_fields_);
-  assemble_ppe(world_, neighbors_, settings_, dt, ppe_, multiphase_ ? &density_ : nullptr,
-               &surface_pressure);
+  assemble_ppe(world_, neighbors_, distances_, settings_, dt, ppe_,
+               multiphase_ ? &density_ : nullptr, &surface_pressure);
   report.assembly_seconds += seconds_since(t0);
 
   t0 = Clock::now();

@@ -40,14 +40,14 @@ double available_memory_bytes() {
 }  // namespace
 
 double estimated_bytes(std::size_t particles, int dimension, double largest_radius) {
-  // Neighbours within the search radius (an index each, plus scratch), about one PPE entry
-  // (value + index) per neighbour, and the per-particle arrays twice (state + rollback copy).
-  // Calibrated on mps_bench's measured peaks (2D ~1.5-2.0 kB, 3D ~3.0-3.5 kB per particle), kept
-  // on the high side so the refusal errs towards safety.
+  // Neighbours within the search radius (an index and a distance each, plus scratch), about one
+  // PPE entry (value + index) per neighbour, and the per-particle arrays twice (state + rollback
+  // copy). Calibrated on mps_bench's measured peaks, kept on the high side so the refusal errs
+  // towards safety.
   const double kPi = 3.14159265358979;
   const double neigh = dimension == 2 ? kPi * largest_radius * largest_radius
                                       : 4.0 / 3.0 * kPi * std::pow(largest_radius, 3);
-  return static_cast<double>(particles) * (neigh * 24.0 + 1000.0);
+  return static_cast<double>(particles) * (neigh * 32.0 + 1000.0);
 }
 
 void add_bodies_and_tools(const ParamReader& r, World& w, double neighbor_skin,

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/pair_distances.hpp"
 #include "mps_sim/pressure/ppe_system.hpp"
 #include "mps_sim/pressure/pressure_solver.hpp"
 #include "mps_sim/scene/scene.hpp"
@@ -60,9 +61,11 @@ void assemble(const Scene& s, PpeSystem& ppe, double compressibility) {
   const World& w = *s.world;
   NeighborSearch nb;
   nb.build(w.particles.position, w.domain, (w.radii.largest() + 0.3) * w.spacing);
+  PairDistances distances;
+  distances.compute(w.particles.position, w.domain, nb);
   PressureSettings settings = s.stepper->settings().pressure;
   settings.compressibility = compressibility;
-  assemble_ppe(w, nb, settings, s.stepper->settings().time_step.dt, ppe);
+  assemble_ppe(w, nb, distances, settings, s.stepper->settings().time_step.dt, ppe);
 }
 
 class ClosedDomain : public ::testing::TestWithParam<int> {};

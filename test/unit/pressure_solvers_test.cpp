@@ -16,6 +16,7 @@
 #include <map>
 
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/pair_distances.hpp"
 #include "mps_sim/pressure/ppe_system.hpp"
 #include "mps_sim/pressure/pressure_solver.hpp"
 #include "mps_sim/scene/scene.hpp"
@@ -68,6 +69,7 @@ double relative_difference(const std::map<std::int64_t, double>& p,
 struct AssembledSystem {
   Scene scene;
   NeighborSearch neighbors;
+  PairDistances distances;
   PpeSystem ppe;
   explicit AssembledSystem(const std::vector<std::string>& overrides = {})
       : scene(load(overrides)) {
@@ -75,7 +77,8 @@ struct AssembledSystem {
     const World& w = *scene.world;
     const double radius = (w.radii.largest() + 0.3) * w.spacing;
     neighbors.build(w.particles.position, w.domain, radius);
-    assemble_ppe(w, neighbors, scene.stepper->settings().pressure,
+    distances.compute(w.particles.position, w.domain, neighbors);
+    assemble_ppe(w, neighbors, distances, scene.stepper->settings().pressure,
                  scene.stepper->settings().time_step.dt, ppe);
   }
 };

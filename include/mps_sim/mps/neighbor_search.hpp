@@ -26,6 +26,8 @@ class NeighborSearch {
   const Index* begin(Index i) const { return indices_.data() + offsets_[i]; }
   const Index* end(Index i) const { return indices_.data() + offsets_[i + 1]; }
   std::size_t count(Index i) const { return offsets_[i + 1] - offsets_[i]; }
+  // Where i's list starts in the concatenation of all lists (for data stored per pair).
+  std::size_t first(Index i) const { return offsets_[i]; }
   std::size_t total_pairs() const { return indices_.size(); }
   double radius() const { return radius_; }
 

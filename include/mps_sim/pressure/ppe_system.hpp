@@ -12,6 +12,7 @@
 
 #include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/pair_distances.hpp"
 #include "mps_sim/pressure/capillary_pressure.hpp"
 #include "mps_sim/pressure/pressure_settings.hpp"
 
@@ -56,13 +57,14 @@ struct PpeSystem {
 };
 
 // Builds A and b from the temporary number density (particles.number_density) and surface flags,
-// and fills p with the previous pressures as the warm start. OpenMP over rows. density, if given,
+// and fills p with the previous pressures as the warm start. OpenMP over rows. distances: |r_ij|
+// of the neighbour lists at the particles' positions. density, if given,
 // holds each particle's density (the smoothed density of a multiphase scene); otherwise each
 // particle has its material's. surface_pressure, if given and any, is what free-surface
 // particles are held at: it makes the capillary system's b.
 void assemble_ppe(const World& world, const NeighborSearch& neighbors,
-                  const PressureSettings& settings, double dt, PpeSystem& system,
-                  const std::vector<double>* density = nullptr,
+                  const PairDistances& distances, const PressureSettings& settings, double dt,
+                  PpeSystem& system, const std::vector<double>* density = nullptr,
                   const PrescribedSurfacePressure* surface_pressure = nullptr);
 
 }  // namespace mps

@@ -11,6 +11,7 @@
 
 #include "mps_sim/core/world.hpp"
 #include "mps_sim/mps/neighbor_search.hpp"
+#include "mps_sim/mps/pair_distances.hpp"
 #include "mps_sim/pressure/capillary_pressure.hpp"
 #include "mps_sim/pressure/ppe_system.hpp"
 #include "mps_sim/pressure/pressure_settings.hpp"
@@ -65,6 +66,7 @@ class PressureProjection {
   std::vector<std::string> surface_pressure_fields_;
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<SurfaceDetector> surface_;
+  PairDistances distances_;  // |r_ij| at x*: the number density's and the PPE's
   PpeSystem ppe_;
   std::vector<double> min_pressure_;
   std::vector<double> density_;           // smoothed density of fluid particles (multiphase scenes)
