@@ -18,16 +18,32 @@ Index NeighborSearch::cell_of(const Vec3& x) const {
 }
 
 template <typename Visit>
-void NeighborSearch::for_each_candidate(Index i, Visit&& visit) const {
+void NeighborSearch::for_each_candidate(Index i, const Vec3& x, Visit&& visit) const {
   const Index ci = particle_cell_[i];
   const Index cx = ci % cells_[0];
   const Index cy = (ci / cells_[0]) % cells_[1];
   const Index cz = ci / (cells_[0] * cells_[1]);
   const Index c[3] = {cx, cy, cz};
   const int reach[3] = {cells_[0] > 1 ? 1 : 0, cells_[1] > 1 ? 1 : 0, cells_[2] > 1 ? 1 : 0};
+  // gap2[a][1 + d]: the squared distance from x to the neighbour cell at offset d along axis a
+  // (0 for its own cell, and on periodic axes, which are not pruned). A cell whose gaps add up to
+  // the squared radius or more holds no particle within the radius and is skipped; the cell is
+  // widened by a hair, so that a particle binned across a face by rounding is never skipped.
+  double gap2[3][3] = {};
+  for (int a = 0; a < 3; ++a) {
+    if (reach[a] == 0 || domain_->periodic[a]) continue;
+    const double lo = origin_[a] + c[a] * cell_size_[a];
+    const double margin = 1e-9 * cell_size_[a];
+    const double below = std::max(0.0, x[a] - lo - margin);
+    const double above = std::max(0.0, lo + cell_size_[a] - x[a] - margin);
+    gap2[a][0] = below * below;
+    gap2[a][2] = above * above;
+  }
+  const double r2 = radius_ * radius_;
   for (int dz = -reach[2]; dz <= reach[2]; ++dz) {
     for (int dy = -reach[1]; dy <= reach[1]; ++dy) {
       for (int dx = -reach[0]; dx <= reach[0]; ++dx) {
+        if (gap2[0][1 + dx] + gap2[1][1 + dy] + gap2[2][1 + dz] >= r2) continue;
         Index k[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
         bool inside = true;
         for (int a = 0; a < 3; ++a) {
@@ -129,7 +145,7 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
     const Index i1 = static_cast<Index>(std::int64_t(n) * (tid + 1) / nt);
     for (Index i = i0; i < i1; ++i) {
       const std::size_t before = local.size();
-      for_each_candidate(i, [&](Index j) {
+      for_each_candidate(i, position[i], [&](Index j) {
         if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
           local.push_back(j);
         }

@@ -34,7 +34,7 @@ class NeighborSearch {
  private:
   Index cell_of(const Vec3& x) const;
   template <typename Visit>
-  void for_each_candidate(Index i, Visit&& visit) const;
+  void for_each_candidate(Index i, const Vec3& x, Visit&& visit) const;
 
   const Domain* domain_ = nullptr;
   double radius_ = 0.0;
