@@ -63,6 +63,7 @@ add_test(NAME unit_scene_reference
           -P ${PROJECT_SOURCE_DIR}/test/docs/check_scene_reference.cmake)
 set_tests_properties(unit_scene_reference PROPERTIES LABELS "unit" TIMEOUT 60)
 mps_add_test(unit_neighbor_search unit test/unit/neighbor_search_test.cpp TIMEOUT 60)
+mps_add_test(unit_pair_distances unit test/unit/pair_distances_test.cpp TIMEOUT 60)
 mps_add_test(unit_reference_density unit test/unit/reference_density_test.cpp TIMEOUT 60)
 mps_add_test(unit_operators unit test/unit/operators_test.cpp TIMEOUT 60)
 mps_add_test(unit_pressure_solvers unit test/unit/pressure_solvers_test.cpp TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -81,6 +82,27 @@ TEST(NeighborSearch, MatchesBruteForce2D) {
 TEST(NeighborSearch, MatchesBruteForce3D) {
   const Domain d = box(3, Vec3(0.0, -0.2, 0.1), Vec3(0.4, 0.3, 0.35));
   expect_same_sets(random_points(2000, d, 2), d, 0.05);
+}
+
+// A lattice, as the scenes have, whose planes of particles fall on cell faces (the radius is 2.5
+// spacings: every fifth plane): the search skips the cells beyond the radius from a particle,
+// and a particle on a face must be found from both sides. No pair sits at the radius (lattice
+// distances are the spacing times the root of an integer, never 2.5).
+std::vector<Vec3> lattice(int dimension, const std::array<int, 3>& count, double spacing) {
+  std::vector<Vec3> x;
+  for (int k = 0; k < (dimension == 3 ? count[2] : 1); ++k) {
+    for (int j = 0; j < count[1]; ++j) {
+      for (int i = 0; i < count[0]; ++i) x.emplace_back(i * spacing, j * spacing, k * spacing);
+    }
+  }
+  return x;
+}
+
+TEST(NeighborSearch, MatchesBruteForceOnLatticesWithParticlesOnCellFaces) {
+  const Domain d2 = box(2, Vec3::Zero(), Vec3(2.0, 2.0, 0.0));
+  expect_same_sets(lattice(2, {21, 17, 1}, 0.1), d2, 0.25);
+  const Domain d3 = box(3, Vec3::Zero(), Vec3(2.0, 2.0, 2.0));
+  expect_same_sets(lattice(3, {12, 9, 11}, 0.1), d3, 0.25);
 }
 
 TEST(NeighborSearch, RadiusLargerThanTheCloud) {
