@@ -213,10 +213,7 @@ void PressureProjection::correct(double dt) {
     } else if (moves_freely(p.kind[i])) {
       const double rho_i = multiphase_ ? density_[i] : rho;
       Vec3 grad = ops.gradient(i, pressure, min_pressure_[i], not_dummy);
-      if (capillary) {
-        const auto& pc = p.scalar_field(kCapillaryPressure);
-        grad += ops.gradient(i, pc, pc[i], not_dummy);
-      }
+      if (capillary) grad += ops.gradient(i, *pc, (*pc)[i], not_dummy);
       du[i] = -dt / rho_i * grad;  // Eq. 27
     } else if (p.kind[i] == ParticleKind::Solid) {
       // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient
