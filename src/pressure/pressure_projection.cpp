@@ -37,9 +37,16 @@ void PressureProjection::solve(double dt, PressureReport& report) {
   const auto n = static_cast<Index>(p.size());
   auto t0 = Clock::now();
   const double re = world_.re_number_density();
-  const MpsOperators ops(world_, neighbors_);
+  distances_.compute(p.position, world_.domain, neighbors_);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (Index i = 0; i < n; ++i) p.number_density[i] = ops.number_density(i, re);
+  for (Index i = 0; i < n; ++i) {
+    double n_i = 0.0;  // Eq. 18
+    const double* r = distances_.begin(i);
+    for (const Index* j = neighbors_.begin(i); j != neighbors_.end(i); ++j, ++r) {
+      n_i += weight(*r, re);
+    }
+    p.number_density[i] = n_i;
+  }
   surface_->detect(world_, neighbors_);
 
   const double n0 = world_.reference.n0_number_density;
@@ -54,8 +61,8 @@ void PressureProjection::solve(double dt, PressureReport& report) {
 
   if (multiphase_) smooth_density();
   const PrescribedSurfacePressure surface_pressure(p, surface_pressure_fields_);
-  assemble_ppe(world_, neighbors_, settings_, dt, ppe_, multiphase_ ? &density_ : nullptr,
-               &surface_pressure);
+  assemble_ppe(world_, neighbors_, distances_, settings_, dt, ppe_,
+               multiphase_ ? &density_ : nullptr, &surface_pressure);
   report.assembly_seconds += seconds_since(t0);
 
   t0 = Clock::now();
@@ -177,11 +184,12 @@ void PressureProjection::correct(double dt) {
   const bool capillary = p.has_field(kCapillaryPressure) && dynamic_pressure_.size() == p.size();
   const std::vector<double>& pressure = capillary ? dynamic_pressure_ : p.pressure;
 
+  // min_j p_j is the reference of the fluid particles' gradient only (walls keep p_i).
   min_pressure_.resize(n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
     double pmin = pressure[i];
-    if (settings_.minimum_pressure_gradient) {
+    if (settings_.minimum_pressure_gradient && moves_freely(p.kind[i])) {
       for (const Index* jp = neighbors_.begin(i); jp != neighbors_.end(i); ++jp) {
         const Index j = *jp;
         if (!not_dummy(j)) continue;
@@ -205,10 +213,7 @@ void PressureProjection::correct(double dt) {
     } else if (moves_freely(p.kind[i])) {
       const double rho_i = multiphase_ ? density_[i] : rho;
       Vec3 grad = ops.gradient(i, pressure, min_pressure_[i], not_dummy);
-      if (capillary) {
-        const auto& pc = p.scalar_field(kCapillaryPressure);
-        grad += ops.gradient(i, pc, pc[i], not_dummy);
-      }
+      if (capillary) grad += ops.gradient(i, *pc, (*pc)[i], not_dummy);
       du[i] = -dt / rho_i * grad;  // Eq. 27
     } else if (p.kind[i] == ParticleKind::Solid) {
       // The fluid's pressure on a solid particle: the symmetric pair force of the MPS gradient

@@ -15,20 +15,26 @@ class NeighborSearch {
   // Builds lists of all j != i with |r_ij| < radius. OpenMP over particles.
   void build(const std::vector<Vec3>& position, const Domain& domain, double radius);
 
-  // A permutation that sorts particles by cell (for memory locality); valid after build().
+  // Sorts the particles into build()'s cells without searching: cell_order() is then valid, the
+  // lists are not (until the next build()).
+  void bin(const std::vector<Vec3>& position, const Domain& domain, double radius);
+
+  // A permutation that sorts particles by cell (for memory locality); valid after bin() or build().
   const std::vector<Index>& cell_order() const { return cell_order_; }
 
   std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   const Index* begin(Index i) const { return indices_.data() + offsets_[i]; }
   const Index* end(Index i) const { return indices_.data() + offsets_[i + 1]; }
   std::size_t count(Index i) const { return offsets_[i + 1] - offsets_[i]; }
+  // Where i's list starts in the concatenation of all lists (for data stored per pair).
+  std::size_t first(Index i) const { return offsets_[i]; }
   std::size_t total_pairs() const { return indices_.size(); }
   double radius() const { return radius_; }
 
  private:
   Index cell_of(const Vec3& x) const;
   template <typename Visit>
-  void for_each_candidate(Index i, Visit&& visit) const;
+  void for_each_candidate(Index i, const Vec3& x, Visit&& visit) const;
 
   const Domain* domain_ = nullptr;
   double radius_ = 0.0;
