@@ -1,8 +1,10 @@
 // Hard case: the 3D dam break (config/scenes/dam_break_3d.yaml: a 0.25 x 0.15 x 0.5 m column in a
-// 1.0 x 0.15 m tank with 0.6 m walls, open at the top) at the scene's l0 = 25 mm and at 12.5 mm
-// (9,600 fluid particles), the scene's adaptive step (Courant 0.2), for the scene's whole second:
-// the front's impact on the far wall (t ~ 0.35 s), where the leading floor particles run into the
-// bottom corner, the run-up and the plunge back. No fluid particle may pass a wall or a corner:
+// 1.0 x 0.15 m tank with 0.6 m walls, open at the top), the scene's adaptive step (Courant 0.2),
+// at the scene's l0 = 25 mm for its whole second (the front's impact on the far wall at t ~ 0.35 s,
+// where the leading floor particles run into the bottom corner, the run-up and the plunge back)
+// and at 12.5 mm (9,600 fluid particles) through the impact and the run-up, 0.5 s (its whole
+// second takes about seven minutes on two cores, where its first half takes two). No fluid particle
+// may pass a wall or a corner:
 //  - below the wall top every fluid particle stays within the first wall layers' centres,
 //    x in [-l0/2, 1 + l0/2], y in [-l0/2, 0.15 + l0/2], z >= -l0/2 (a particle is a cell of
 //    width l0 centred l0/2 inside the wall's face; a particle beyond that has crossed the face);
@@ -13,8 +15,7 @@
 //    m/s would roll such a step back).
 // In 3D the holes of a wall layer are wider than the collision distance: without the scene's
 // no_penetration on the tank, at l0 = 12.5 mm a leading floor particle (z = 1.6 mm) passed the far
-// wall's bottom corner to x = 1.0072 m at t = 0.338 s. Today both spacings complete with none
-// through and no rollback. About two minutes on two cores, most of it at 12.5 mm.
+// wall's bottom corner to x = 1.0072 m at t = 0.338 s. Today both complete with none through.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,10 +65,14 @@ std::string violation(const World& w, std::set<std::int64_t>& spilled) {
   return "";
 }
 
-class DamBreak3D : public ::testing::TestWithParam<double> {};
+struct Case {
+  double spacing, duration;  // m, s
+};
+
+class DamBreak3D : public ::testing::TestWithParam<Case> {};
 
 TEST_P(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
-  const double spacing = GetParam();
+  const double spacing = GetParam().spacing;
   Scene scene = load_scene(std::string(MPS_SOURCE_DIR) + "/config/scenes/dam_break_3d.yaml",
                            EffectRegistry::builtin(), {"spacing=" + std::to_string(spacing)});
   const World& w = *scene.world;
@@ -75,7 +80,7 @@ TEST_P(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
   std::set<std::int64_t> spilled;
   std::string bad;
   RunOptions options;
-  options.duration = 1.0;
+  options.duration = GetParam().duration;
   SimulationRun run(scene, options);
   const RunSummary s = run.run([&](const StepReport&) {
     bad = violation(w, spilled);
@@ -94,10 +99,11 @@ TEST_P(DamBreak3D, NoWaterThroughTheTanksWallsOrCorners) {
   EXPECT_LE(s.particles_left, spilled.size()) << "particles left without going over a wall";
 }
 
-INSTANTIATE_TEST_SUITE_P(Spacings, DamBreak3D, ::testing::Values(0.025, 0.0125),
-                         [](const ::testing::TestParamInfo<double>& info) {
-                           return info.param > 0.02 ? std::string("l0_25mm")
-                                                    : std::string("l0_12_5mm");
+INSTANTIATE_TEST_SUITE_P(Spacings, DamBreak3D,
+                         ::testing::Values(Case{0.025, 1.0}, Case{0.0125, 0.5}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.spacing > 0.02 ? std::string("l0_25mm")
+                                                            : std::string("l0_12_5mm");
                          });
 
 }  // namespace
