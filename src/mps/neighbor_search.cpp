@@ -17,8 +17,14 @@ Index NeighborSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
+std::array<Index, 3> NeighborSearch::cell_coordinates(Index cell) const {
+  return {cell % cells_[0], (cell / cells_[0]) % cells_[1], cell / (cells_[0] * cells_[1])};
+}
+
 template <typename Visit>
-void NeighborSearch::for_each_candidate(Index i, const Vec3& x, Visit&& visit) const {
+void NeighborSearch::for_each_candidate(Index i, const Vec3& x,
+                                        const std::vector<Index>& cell_start,
+                                        const std::vector<Index>& order, Visit&& visit) const {
   const Index ci = particle_cell_[i];
   const Index cx = ci % cells_[0];
   const Index cy = (ci / cells_[0]) % cells_[1];
@@ -56,7 +62,8 @@ void NeighborSearch::for_each_candidate(Index i, const Vec3& x, Visit&& visit) c
         }
         if (!inside) continue;
         const Index cell = (k[2] * cells_[1] + k[1]) * cells_[0] + k[0];
-        for (Index s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) visit(cell_order_[s]);
+        const int stencil = ((dz + 1) * 3 + (dy + 1)) * 3 + (dx + 1);
+        for (Index s = cell_start[cell]; s < cell_start[cell + 1]; ++s) visit(order[s], stencil);
       }
     }
   }
@@ -124,43 +131,182 @@ void NeighborSearch::bin(const std::vector<Vec3>& position, const Domain& domain
   }
 }
 
-void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
-  bin(position, domain, radius);
-  const auto n = static_cast<Index>(position.size());
-
-  // One pass: each thread searches a contiguous range of particles into its own buffer, then the
+template <typename Item, typename List>
+void NeighborSearch::fill_lists(Index n, std::vector<std::size_t>& offsets, std::vector<Item>& items,
+                                std::vector<std::vector<Item>>& buffers, List&& list) {
+  // One pass: each thread lists a contiguous range of particles into its own buffer, then the
   // buffers are concatenated in particle order (no second search for counting).
   assign_growing(counts_, static_cast<std::size_t>(n), Index{0});
-  offsets_.resize(n + 1);
-  const double r2 = radius * radius;
+  offsets.resize(n + 1);
 #pragma omp parallel
   {
     const int nt = omp_get_num_threads();
     const int tid = omp_get_thread_num();
 #pragma omp single
-    thread_buffers_.resize(nt);
-    auto& local = thread_buffers_[tid];
+    buffers.resize(nt);
+    auto& local = buffers[tid];
     local.clear();
     const Index i0 = static_cast<Index>(std::int64_t(n) * tid / nt);
     const Index i1 = static_cast<Index>(std::int64_t(n) * (tid + 1) / nt);
     for (Index i = i0; i < i1; ++i) {
       const std::size_t before = local.size();
-      for_each_candidate(i, position[i], [&](Index j) {
-        if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
-          local.push_back(j);
-        }
-      });
+      list(i, local);
       counts_[i] = static_cast<Index>(local.size() - before);
     }
 #pragma omp barrier
 #pragma omp single
     {
-      offsets_[0] = 0;
-      for (Index i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
-      indices_.resize(offsets_[n]);
+      offsets[0] = 0;
+      for (Index i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + counts_[i];
+      items.resize(offsets[n]);
     }
-    std::copy(local.begin(), local.end(), indices_.begin() + offsets_[i0]);
+    std::copy(local.begin(), local.end(), items.begin() + offsets[i0]);
   }
+}
+
+void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius) {
+  bin(position, domain, radius);
+  const double r2 = radius * radius;
+  fill_lists(static_cast<Index>(position.size()), offsets_, indices_, thread_buffers_,
+             [&](Index i, std::vector<Index>& list) {
+               for_each_candidate(i, position[i], cell_start_, cell_order_, [&](Index j, int) {
+                 if (j != i && domain.displacement(position[i], position[j]).squaredNorm() < r2) {
+                   list.push_back(j);
+                 }
+               });
+             });
+}
+
+void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& domain, double radius,
+                           const std::vector<std::uint8_t>& fixed) {
+  if (fixed.size() != position.size()) {
+    throw std::invalid_argument("NeighborSearch: one fixed flag per particle is needed");
+  }
+  bin(position, domain, radius);
+  if (!fixed_pairs_valid(position, fixed)) search_fixed_pairs(position, fixed);
+  bin_moving(fixed);
+  const double r2 = radius * radius;
+  fill_lists(static_cast<Index>(position.size()), offsets_, indices_, thread_buffers_,
+             [&](Index i, std::vector<Index>& list) {
+               const Vec3& x = position[i];
+               if (!fixed[i]) {
+                 for_each_candidate(i, x, cell_start_, cell_order_, [&](Index j, int) {
+                   if (j != i && domain.displacement(x, position[j]).squaredNorm() < r2) {
+                     list.push_back(j);
+                   }
+                 });
+                 return;
+               }
+               // build()'s order: by stencil cell, then by index within a cell.
+               const FixedPair* kept = fixed_pairs_.data() + fixed_offsets_[i];
+               const FixedPair* const kept_end = fixed_pairs_.data() + fixed_offsets_[i + 1];
+               for_each_candidate(i, x, moving_start_, moving_order_, [&](Index j, int stencil) {
+                 if (domain.displacement(x, position[j]).squaredNorm() >= r2) return;
+                 while (kept != kept_end && (kept->stencil < stencil ||
+                                             (kept->stencil == stencil && kept->j < j))) {
+                   list.push_back((kept++)->j);
+                 }
+                 list.push_back(j);
+               });
+               for (; kept != kept_end; ++kept) list.push_back(kept->j);
+             });
+}
+
+bool NeighborSearch::fixed_pairs_valid(const std::vector<Vec3>& position,
+                                       const std::vector<std::uint8_t>& fixed) const {
+  const auto n = static_cast<Index>(position.size());
+  if (fixed_flag_.size() != position.size() || fixed_radius_ != radius_ ||
+      fixed_domain_ != domain_) {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (domain_->periodic[a] && cells_[a] != fixed_cells_[a]) return false;
+  }
+  bool same = true;
+#pragma omp parallel for reduction(&& : same)
+  for (Index i = 0; i < n; ++i) {
+    same = same && fixed[i] == fixed_flag_[i] &&
+           (!fixed[i] || (position[i] == fixed_position_[i] &&
+                          cell_coordinates(particle_cell_[i]) == fixed_cell_[i]));
+  }
+  return same;
+}
+
+void NeighborSearch::search_fixed_pairs(const std::vector<Vec3>& position,
+                                        const std::vector<std::uint8_t>& fixed) {
+  const auto n = static_cast<Index>(position.size());
+  fixed_flag_ = fixed;
+  fixed_position_ = position;
+  fixed_cell_.resize(n);
+  for (Index i = 0; i < n; ++i) fixed_cell_[i] = cell_coordinates(particle_cell_[i]);
+  fixed_radius_ = radius_;
+  fixed_domain_ = domain_;
+  fixed_cells_ = cells_;
+  const Domain& domain = *domain_;
+  const double r2 = radius_ * radius_;
+  fill_lists(n, fixed_offsets_, fixed_pairs_, fixed_buffers_,
+             [&](Index i, std::vector<FixedPair>& list) {
+               if (!fixed[i]) return;
+               for_each_candidate(i, position[i], cell_start_, cell_order_,
+                                  [&](Index j, int stencil) {
+                                    if (j != i && fixed[j] &&
+                                        domain.displacement(position[i], position[j])
+                                                .squaredNorm() < r2) {
+                                      list.push_back({j, stencil});
+                                    }
+                                  });
+             });
+}
+
+void NeighborSearch::bin_moving(const std::vector<std::uint8_t>& fixed) {
+  // The counting sort of bin(), over the moving particles only.
+  const auto n = static_cast<Index>(fixed.size());
+  const std::size_t ncell = cell_start_.size() - 1;
+  assign_growing(moving_start_, ncell + 1, Index{0});
+  for (Index i = 0; i < n; ++i) {
+    if (!fixed[i]) ++moving_start_[particle_cell_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) moving_start_[c + 1] += moving_start_[c];
+  moving_order_.resize(moving_start_[ncell]);
+  std::vector<Index>& fill = counts_;
+  fill.resize(ncell);
+  std::copy(moving_start_.begin(), moving_start_.end() - 1, fill.begin());
+  for (Index i = 0; i < n; ++i) {
+    if (!fixed[i]) moving_order_[fill[particle_cell_[i]]++] = i;
+  }
+}
+
+void NeighborSearch::follow_cell_order() {
+  const auto n = static_cast<Index>(cell_order_.size());
+  if (fixed_flag_.size() != cell_order_.size()) return;  // nothing kept to follow
+  new_index_.resize(n);
+  gathered_flag_.resize(n);
+  gathered_position_.resize(n);
+  gathered_cell_.resize(n);
+  gathered_offsets_.resize(n + 1);
+  gathered_pairs_.resize(fixed_pairs_.size());
+  gathered_offsets_[0] = 0;
+  for (Index k = 0; k < n; ++k) {
+    const Index old = cell_order_[k];
+    new_index_[old] = k;
+    gathered_flag_[k] = fixed_flag_[old];
+    gathered_position_[k] = fixed_position_[old];
+    gathered_cell_[k] = fixed_cell_[old];
+    gathered_offsets_[k + 1] = gathered_offsets_[k] + fixed_offsets_[old + 1] - fixed_offsets_[old];
+  }
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < n; ++k) {
+    const Index old = cell_order_[k];
+    FixedPair* out = gathered_pairs_.data() + gathered_offsets_[k];
+    for (std::size_t s = fixed_offsets_[old]; s < fixed_offsets_[old + 1]; ++s) {
+      *out++ = {new_index_[fixed_pairs_[s].j], fixed_pairs_[s].stencil};
+    }
+  }
+  fixed_flag_.swap(gathered_flag_);
+  fixed_position_.swap(gathered_position_);
+  fixed_cell_.swap(gathered_cell_);
+  fixed_offsets_.swap(gathered_offsets_);
+  fixed_pairs_.swap(gathered_pairs_);
 }
 
 }  // namespace mps

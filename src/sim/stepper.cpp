@@ -241,8 +241,15 @@ void Stepper::build_neighbors(bool reorder) {
   if (reorder) {
     neighbors_.bin(world_.particles.position, world_.domain, radius);
     world_.particles.permute(neighbors_.cell_order());
+    neighbors_.follow_cell_order();
   }
-  neighbors_.build(world_.particles.position, world_.domain, radius);
+  // Fixed walls and their dummies never move: the search keeps the pairs among them.
+  const auto& p = world_.particles;
+  fixed_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    fixed_[i] = world_.materials[p.material[i]].behaviour == Behaviour::FixedWall;
+  }
+  neighbors_.build(p.position, world_.domain, radius, fixed_);
   built_at_ = world_.particles.position;
   built_layout_ = world_.particles.layout();
   ++neighbor_builds_;

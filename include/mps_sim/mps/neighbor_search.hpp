@@ -3,6 +3,7 @@
 // Produces compressed neighbour lists (CSR) within radius + skin, reused by every phase of a step;
 // each phase filters by its own radius (number density, gradient, Laplacian).
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "mps_sim/core/domain.hpp"
@@ -14,6 +15,18 @@ class NeighborSearch {
  public:
   // Builds lists of all j != i with |r_ij| < radius. OpenMP over particles.
   void build(const std::vector<Vec3>& position, const Domain& domain, double radius);
+
+  // The same lists, for particles of which those with fixed[i] != 0 never move (fixed walls and
+  // their dummies): the pairs among them are searched once and kept, and a rebuild searches only
+  // the pairs with a moving particle, merged into each list in build()'s own order (lists, and so
+  // every sum over them, are identical to build()'s). The kept pairs are searched again whenever a
+  // fixed particle's position, flag or grid cell differs from when they were searched.
+  void build(const std::vector<Vec3>& position, const Domain& domain, double radius,
+             const std::vector<std::uint8_t>& fixed);
+
+  // Follows particles.permute(cell_order()) in the kept fixed pairs, so that sorting the storage
+  // by cell does not search them again (the sort is stable: a list's order within a cell holds).
+  void follow_cell_order();
 
   // Sorts the particles into build()'s cells without searching: cell_order() is then valid, the
   // lists are not (until the next build()).
@@ -33,8 +46,26 @@ class NeighborSearch {
 
  private:
   Index cell_of(const Vec3& x) const;
+  // Calls visit(j, stencil) for every j binned (cell_start, order) in the cells around i's that
+  // can hold a particle within the radius; stencil (0..26) numbers the cell in visiting order.
   template <typename Visit>
-  void for_each_candidate(Index i, const Vec3& x, Visit&& visit) const;
+  void for_each_candidate(Index i, const Vec3& x, const std::vector<Index>& cell_start,
+                          const std::vector<Index>& order, Visit&& visit) const;
+  // Lists of particles 0..n-1 into (offsets, items): list(i, buffer) appends i's items.
+  template <typename Item, typename List>
+  void fill_lists(Index n, std::vector<std::size_t>& offsets, std::vector<Item>& items,
+                  std::vector<std::vector<Item>>& buffers, List&& list);
+  bool fixed_pairs_valid(const std::vector<Vec3>& position,
+                         const std::vector<std::uint8_t>& fixed) const;
+  void search_fixed_pairs(const std::vector<Vec3>& position, const std::vector<std::uint8_t>& fixed);
+  void bin_moving(const std::vector<std::uint8_t>& fixed);
+  std::array<Index, 3> cell_coordinates(Index cell) const;
+
+  // A pair of fixed particles: the neighbour and the stencil cell build() finds it in.
+  struct FixedPair {
+    Index j;
+    int stencil;
+  };
 
   const Domain* domain_ = nullptr;
   double radius_ = 0.0;
@@ -48,6 +79,27 @@ class NeighborSearch {
   std::vector<Index> indices_;
   std::vector<Index> counts_;
   std::vector<std::vector<Index>> thread_buffers_;
+
+  // The kept pairs among fixed particles, and what they were searched with.
+  std::vector<std::size_t> fixed_offsets_;
+  std::vector<FixedPair> fixed_pairs_;
+  std::vector<std::vector<FixedPair>> fixed_buffers_;
+  std::vector<std::uint8_t> fixed_flag_;
+  std::vector<Vec3> fixed_position_;
+  std::vector<std::array<Index, 3>> fixed_cell_;
+  double fixed_radius_ = 0.0;
+  const Domain* fixed_domain_ = nullptr;
+  std::array<Index, 3> fixed_cells_{0, 0, 0};
+  // The moving particles alone, binned in the same cells.
+  std::vector<Index> moving_start_;
+  std::vector<Index> moving_order_;
+  // follow_cell_order()'s gathered copies (swapped in, so that it allocates only once).
+  std::vector<Index> new_index_;
+  std::vector<std::size_t> gathered_offsets_;
+  std::vector<FixedPair> gathered_pairs_;
+  std::vector<std::uint8_t> gathered_flag_;
+  std::vector<Vec3> gathered_position_;
+  std::vector<std::array<Index, 3>> gathered_cell_;
 };
 
 }  // namespace mps

@@ -117,6 +117,7 @@ class Stepper {
   StepperSettings settings_;
   std::unique_ptr<ImplicitSolid> implicit_solid_;  // elasticity integrator: implicit (else null)
   NeighborSearch neighbors_;
+  std::vector<std::uint8_t> fixed_;  // per particle: a fixed wall's (never moves)
   PressureProjection projection_;  // n*, surface, PPE, solve, correction (Eq. 27-28)
   ParticleCollision collision_;    // after the explicit move
   ToolWrenchMeasurement wrench_;   // after the correction: the fluid's and the contacts' push
