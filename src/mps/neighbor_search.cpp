@@ -132,8 +132,9 @@ void NeighborSearch::bin(const std::vector<Vec3>& position, const Domain& domain
 }
 
 template <typename Item, typename List>
-void NeighborSearch::fill_lists(Index n, std::vector<std::size_t>& offsets, std::vector<Item>& items,
-                                std::vector<std::vector<Item>>& buffers, List&& list) {
+void NeighborSearch::fill_lists(Index n, std::vector<std::size_t>& offsets,
+                                std::vector<Item>& items, std::vector<std::vector<Item>>& buffers,
+                                List&& list) {
   // One pass: each thread lists a contiguous range of particles into its own buffer, then the
   // buffers are concatenated in particle order (no second search for counting).
   assign_growing(counts_, static_cast<std::size_t>(n), Index{0});
@@ -202,8 +203,8 @@ void NeighborSearch::build(const std::vector<Vec3>& position, const Domain& doma
                const FixedPair* const kept_end = fixed_pairs_.data() + fixed_offsets_[i + 1];
                for_each_candidate(i, x, moving_start_, moving_order_, [&](Index j, int stencil) {
                  if (domain.displacement(x, position[j]).squaredNorm() >= r2) return;
-                 while (kept != kept_end && (kept->stencil < stencil ||
-                                             (kept->stencil == stencil && kept->j < j))) {
+                 while (kept != kept_end &&
+                        (kept->stencil < stencil || (kept->stencil == stencil && kept->j < j))) {
                    list.push_back((kept++)->j);
                  }
                  list.push_back(j);
@@ -244,18 +245,16 @@ void NeighborSearch::search_fixed_pairs(const std::vector<Vec3>& position,
   fixed_cells_ = cells_;
   const Domain& domain = *domain_;
   const double r2 = radius_ * radius_;
-  fill_lists(n, fixed_offsets_, fixed_pairs_, fixed_buffers_,
-             [&](Index i, std::vector<FixedPair>& list) {
-               if (!fixed[i]) return;
-               for_each_candidate(i, position[i], cell_start_, cell_order_,
-                                  [&](Index j, int stencil) {
-                                    if (j != i && fixed[j] &&
-                                        domain.displacement(position[i], position[j])
-                                                .squaredNorm() < r2) {
-                                      list.push_back({j, stencil});
-                                    }
-                                  });
-             });
+  fill_lists(
+      n, fixed_offsets_, fixed_pairs_, fixed_buffers_, [&](Index i, std::vector<FixedPair>& list) {
+        if (!fixed[i]) return;
+        for_each_candidate(i, position[i], cell_start_, cell_order_, [&](Index j, int stencil) {
+          if (j != i && fixed[j] &&
+              domain.displacement(position[i], position[j]).squaredNorm() < r2) {
+            list.push_back({j, stencil});
+          }
+        });
+      });
 }
 
 void NeighborSearch::bin_moving(const std::vector<std::uint8_t>& fixed) {

@@ -57,7 +57,8 @@ class NeighborSearch {
                   std::vector<std::vector<Item>>& buffers, List&& list);
   bool fixed_pairs_valid(const std::vector<Vec3>& position,
                          const std::vector<std::uint8_t>& fixed) const;
-  void search_fixed_pairs(const std::vector<Vec3>& position, const std::vector<std::uint8_t>& fixed);
+  void search_fixed_pairs(const std::vector<Vec3>& position,
+                          const std::vector<std::uint8_t>& fixed);
   void bin_moving(const std::vector<std::uint8_t>& fixed);
   std::array<Index, 3> cell_coordinates(Index cell) const;
 
