@@ -137,6 +137,66 @@ TEST(NeighborSearch, PeriodicTwoAxes3D) {
   expect_same_sets(random_points(1500, d, 5), d, 0.08);
 }
 
+// The build that keeps the pairs among fixed particles must give build()'s lists exactly, in the
+// same order (phases sum over them), while the moving particles move (and widen the grid), after
+// the storage is sorted by cell (follow_cell_order), and after a fixed particle moves.
+void expect_same_lists_with_fixed_particles(Domain d, double radius, unsigned seed) {
+  std::vector<Vec3> x = random_points(1200, d, seed);
+  std::vector<std::uint8_t> fixed(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) fixed[i] = i % 3 != 0;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> step(0.0, 0.3 * radius);
+  NeighborSearch kept, plain;
+  std::size_t compared = 0;
+  for (int round = 0; round < 6; ++round) {
+    if (round == 2 || round == 4) {  // sort the storage by cell, as the stepper does
+      kept.bin(x, d, radius);
+      const std::vector<Index> order = kept.cell_order();
+      std::vector<Vec3> x_sorted(x.size());
+      std::vector<std::uint8_t> fixed_sorted(x.size());
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        x_sorted[k] = x[order[k]];
+        fixed_sorted[k] = fixed[order[k]];
+      }
+      x.swap(x_sorted);
+      fixed.swap(fixed_sorted);
+      kept.follow_cell_order();
+    }
+    if (round == 5) {  // a fixed particle moves: the kept pairs must be searched again
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (fixed[i]) {
+          x[i][0] += 0.5 * radius;
+          break;
+        }
+      }
+    }
+    kept.build(x, d, radius, fixed);
+    plain.build(x, d, radius);
+    ASSERT_EQ(kept.total_pairs(), plain.total_pairs()) << "round " << round;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const std::vector<Index> a(kept.begin(i), kept.end(i)), b(plain.begin(i), plain.end(i));
+      ASSERT_EQ(a, b) << "round " << round << ", particle " << i;
+    }
+    compared += plain.total_pairs();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (fixed[i]) continue;
+      for (int a = 0; a < d.dimension; ++a) x[i][a] += step(rng);
+      d.wrap(x[i]);
+    }
+  }
+  EXPECT_GT(compared, 6 * x.size());
+}
+
+TEST(NeighborSearch, KeptFixedPairsGiveTheSameListsInTheSameOrder) {
+  expect_same_lists_with_fixed_particles(box(2, Vec3(-0.3, 0.1, 0.0), Vec3(0.7, 0.65, 0.0)), 0.07,
+                                         11);
+  expect_same_lists_with_fixed_particles(box(3, Vec3(0.0, -0.2, 0.1), Vec3(0.4, 0.3, 0.35)), 0.06,
+                                         12);
+  Domain periodic = box(3, Vec3(-0.1, 0.0, 0.0), Vec3(0.15, 0.3, 0.3));
+  periodic.periodic = {true, false, true};
+  expect_same_lists_with_fixed_particles(periodic, 0.08, 13);
+}
+
 TEST(NeighborSearch, RejectsTooShortPeriodicAxis) {
   Domain d = box(2, Vec3::Zero(), Vec3(0.2, 1.0, 0.0));
   d.periodic = {true, false, false};
