@@ -1,5 +1,6 @@
 #pragma once
-// Uniform cell grid neighbour search (cell size >= search radius), rebuilt each step.
+// Uniform cell grid neighbour search (cell size >= search radius). The pairs among particles
+// that never move (fixed walls, dummies) can be kept from one build to the next.
 // Produces compressed neighbour lists (CSR) within radius + skin, reused by every phase of a step;
 // each phase filters by its own radius (number density, gradient, Laplacian).
 #include <array>
