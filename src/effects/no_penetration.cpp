@@ -19,8 +19,7 @@ void NoPenetration::end_step(const EffectContext& ctx, EventLog& events) {
   World& w = ctx.world;
   auto& p = w.particles;
   const auto& nb = ctx.ops.neighbors();
-  // Only an intact lining holds the blood in: at a breach (a particle with a broken bond) it
-  // leaves.
+  // Only an intact lining holds the blood in: at a breach (a broken bond) it leaves.
   if (lining_) lining_->area_vectors(w, nb, 0.0, area_);
   const std::vector<Vec3>& area = lining_ ? area_ : p.vector_field(kWallSurfaceNormal);
   const auto n = static_cast<Index>(p.size());

@@ -7,20 +7,17 @@ namespace mps {
 
 void add_wall_surface_normals(World& world, const std::vector<char>& walls) {
   auto& p = world.particles;
-  auto& normal = p.has_field(kWallSurfaceNormal) ? p.vector_field(kWallSurfaceNormal)
-                                                 : p.add_vector_field(kWallSurfaceNormal);
+  auto& normal = p.add_vector_field(kWallSurfaceNormal);  // zero everywhere
   const auto& depth = p.scalar_field(kWallDistance);
   const auto n = static_cast<Index>(p.size());
   const double re = world.re_number_density();
-  const auto fixed_wall = [&](Index j) {
-    return p.kind[j] != ParticleKind::Fluid && p.kind[j] != ParticleKind::Solid &&
-           world.materials[p.material[j]].behaviour == Behaviour::FixedWall;
+  const auto fixed_wall = [&](Index j) {  // its wall and dummy particles
+    return world.materials[p.material[j]].behaviour == Behaviour::FixedWall;
   };
   NeighborSearch nb;
   nb.build(p.position, world.domain, re);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    normal[i] = Vec3::Zero();
     if (p.kind[i] != ParticleKind::Wall || !walls[p.material[i]]) continue;
     if (!(depth[i] < world.spacing)) continue;
     Vec3 into = Vec3::Zero();
